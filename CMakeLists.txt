@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(annsph VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless told otherwise: the solver and the trainer are useless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(ANNSPH_NATIVE "Compile for this CPU (-march=native); binaries then do not run on older CPUs" OFF)
+option(ANNSPH_WERROR "Treat warnings as errors" OFF)
+option(ANNSPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ANNSPH_BUILD_BENCH "Build the benchmark executables" ON)
+
+# One interface target carries the project-wide flags so third-party code is not affected.
+add_library(annsph_flags INTERFACE)
+target_compile_options(annsph_flags INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 at -O3 reports -Wrestrict inside libstdc++'s std::string operator+ (GCC PR 105329),
+# a false positive in code we do not own.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(annsph_flags INTERFACE -Wno-restrict)
+endif()
+if(ANNSPH_WERROR)
+  target_compile_options(annsph_flags INTERFACE -Werror)
+endif()
+# -std=c++20 (no GNU extensions) turns off FMA contraction in GCC; the kernels want it.
+target_compile_options(annsph_flags INTERFACE -ffp-contract=fast)
+if(ANNSPH_NATIVE)
+  target_compile_options(annsph_flags INTERFACE -march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Commit id for provenance records written by every stage.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ANNSPH_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ANNSPH_GIT_COMMIT)
+  set(ANNSPH_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(eos)
+add_subdirectory(md)
+add_subdirectory(trainer)
+add_subdirectory(solver)
+
+if(ANNSPH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

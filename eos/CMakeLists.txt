@@ -1,0 +1,24 @@
+# annsph_common: what every stage shares that is not the EOS (errors, validated JSON,
+# atomic writes, HDF5, provenance). annsph_eos: the ANN EOS value type and its file format.
+find_package(OpenSSL REQUIRED)
+
+add_library(annsph_common STATIC
+  common/error.cpp common/atomic_file.cpp common/json_reader.cpp common/provenance.cpp
+  common/hdf5_io.cpp)
+target_include_directories(annsph_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HDF5_INCLUDE_DIRS})
+target_link_libraries(annsph_common PUBLIC annsph_flags nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
+                      PRIVATE OpenSSL::Crypto)
+target_compile_definitions(annsph_common PRIVATE ANNSPH_GIT_COMMIT="${ANNSPH_GIT_COMMIT}")
+
+add_library(annsph_eos STATIC
+  src/ann_net.cpp src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/ann_eos.cpp src/inverse.cpp)
+target_include_directories(annsph_eos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(annsph_eos PUBLIC annsph_common Eigen3::Eigen)
+
+add_executable(eos-query tools/eos_query.cpp tools/batch_csv.cpp tools/batch_hdf5.cpp)
+target_link_libraries(eos-query PRIVATE annsph_eos CLI11::CLI11)
+
+if(ANNSPH_BUILD_BENCH)
+  add_executable(eos-bench bench/eos_bench.cpp)
+  target_link_libraries(eos-bench PRIVATE annsph_eos)
+endif()

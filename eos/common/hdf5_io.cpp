@@ -1,0 +1,252 @@
+#include "annsph/common/hdf5_io.hpp"
+
+#include <filesystem>
+#include <mutex>
+
+#include "annsph/common/error.hpp"
+
+namespace annsph::h5 {
+namespace {
+
+// HDF5 prints its own error stacks to stderr; our messages say what went wrong instead.
+void silence_hdf5() {
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+Handle::~Handle() {
+  if (id_ >= 0 && close_) close_(id_);
+}
+
+void File::fail(const std::string& obj, const std::string& what) const {
+  throw InputError(path_ + ": " + obj + ": " + what);
+}
+
+File File::open_read(const std::string& path) {
+  silence_hdf5();
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) throw InputError(path + ": not a readable HDF5 file");
+  return File(Handle(id, H5Fclose), path);
+}
+
+File File::open_rw(const std::string& path) {
+  silence_hdf5();
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw InputError(path + ": cannot open HDF5 file for writing");
+  return File(Handle(id, H5Fclose), path);
+}
+
+File File::create(const std::string& path) {
+  silence_hdf5();
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw InputError(path + ": cannot create HDF5 file");
+  return File(Handle(id, H5Fclose), path);
+}
+
+bool File::exists(const std::string& obj) const {
+  if (obj == "/" || obj.empty()) return true;
+  size_t pos = 0;
+  while (true) {
+    pos = obj.find('/', pos + 1);
+    const std::string part = obj.substr(0, pos);
+    if (H5Lexists(id(), part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+void File::ensure_group(const std::string& group) {
+  size_t pos = 0;
+  while (pos != std::string::npos) {
+    pos = group.find('/', pos + 1);
+    const std::string part = group.substr(0, pos);
+    if (part.empty() || part == "/") continue;
+    if (H5Lexists(id(), part.c_str(), H5P_DEFAULT) > 0) continue;
+    hid_t g = H5Gcreate2(id(), part.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) fail(part, "cannot create group");
+    H5Gclose(g);
+  }
+}
+
+std::vector<std::string> File::children(const std::string& group) const {
+  std::vector<std::string> names;
+  if (!exists(group)) return names;
+  Handle g(H5Gopen2(id(), group.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g) fail(group, "not a group");
+  H5G_info_t info;
+  H5Gget_info(g.id(), &info);
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    ssize_t n = H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    std::string s(static_cast<size_t>(n), '\0');
+    H5Lget_name_by_idx(g.id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, s.data(), static_cast<size_t>(n) + 1, H5P_DEFAULT);
+    names.push_back(s);
+  }
+  return names;
+}
+
+namespace {
+void write_1d(File& f, hid_t file, const std::string& dset, hid_t type, const void* data, size_t n) {
+  hsize_t dims[1] = {n};
+  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+  if (H5Lexists(file, dset.c_str(), H5P_DEFAULT) > 0) H5Ldelete(file, dset.c_str(), H5P_DEFAULT);
+  Handle d(H5Dcreate2(file, dset.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!d) throw InputError(f.path() + ": " + dset + ": cannot create dataset");
+  if (n && H5Dwrite(d.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    throw InputError(f.path() + ": " + dset + ": write failed");
+}
+}  // namespace
+
+void File::write(const std::string& dset, const std::vector<double>& v, const std::string& units) {
+  ensure_group(dset.substr(0, dset.rfind('/')));
+  write_1d(*this, id(), dset, H5T_NATIVE_DOUBLE, v.data(), v.size());
+  set_attr(dset, "units", units);
+}
+
+void File::write_u8(const std::string& dset, const std::vector<std::uint8_t>& v, const std::string& units) {
+  ensure_group(dset.substr(0, dset.rfind('/')));
+  write_1d(*this, id(), dset, H5T_NATIVE_UINT8, v.data(), v.size());
+  set_attr(dset, "units", units);
+}
+
+long File::length(const std::string& dset) const {
+  if (!exists(dset)) fail(dset, "dataset missing");
+  Handle d(H5Dopen2(id(), dset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d) fail(dset, "not a dataset");
+  Handle space(H5Dget_space(d.id()), H5Sclose);
+  if (H5Sget_simple_extent_ndims(space.id()) != 1) fail(dset, "expected a 1-D dataset");
+  hsize_t dims[1];
+  H5Sget_simple_extent_dims(space.id(), dims, nullptr);
+  return static_cast<long>(dims[0]);
+}
+
+std::vector<double> File::read(const std::string& dset) const {
+  std::vector<double> v(static_cast<size_t>(length(dset)));
+  read_slab(dset, 0, static_cast<long>(v.size()), v.data());
+  return v;
+}
+
+void File::read_slab(const std::string& dset, long offset, long count, double* out) const {
+  if (count == 0) return;
+  Handle d(H5Dopen2(id(), dset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d) fail(dset, "dataset missing");
+  Handle type(H5Dget_type(d.id()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.id());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(dset, "expected a numeric dataset");
+  Handle space(H5Dget_space(d.id()), H5Sclose);
+  hsize_t off[1] = {static_cast<hsize_t>(offset)}, cnt[1] = {static_cast<hsize_t>(count)};
+  H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, off, nullptr, cnt, nullptr);
+  Handle mem(H5Screate_simple(1, cnt, nullptr), H5Sclose);
+  if (H5Dread(d.id(), H5T_NATIVE_DOUBLE, mem.id(), space.id(), H5P_DEFAULT, out) < 0)
+    fail(dset, "read failed (out of range slab or corrupt file)");
+}
+
+void File::create_extendible(const std::string& dset, const std::string& units, bool u8) {
+  ensure_group(dset.substr(0, dset.rfind('/')));
+  hsize_t dims[1] = {0}, maxd[1] = {H5S_UNLIMITED}, chunk[1] = {65536};
+  Handle space(H5Screate_simple(1, dims, maxd), H5Sclose);
+  Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(plist.id(), 1, chunk);
+  Handle d(H5Dcreate2(id(), dset.c_str(), u8 ? H5T_NATIVE_UINT8 : H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT,
+                      plist.id(), H5P_DEFAULT),
+           H5Dclose);
+  if (!d) fail(dset, "cannot create dataset");
+  d = Handle();
+  set_attr(dset, "units", units);
+}
+
+namespace {
+void append_1d(const File& f, hid_t file, const std::string& dset, hid_t type, const void* v, long count) {
+  Handle d(H5Dopen2(file, dset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d) throw InputError(f.path() + ": " + dset + ": dataset missing");
+  Handle space(H5Dget_space(d.id()), H5Sclose);
+  hsize_t dims[1];
+  H5Sget_simple_extent_dims(space.id(), dims, nullptr);
+  hsize_t nd[1] = {dims[0] + static_cast<hsize_t>(count)};
+  H5Dset_extent(d.id(), nd);
+  Handle fs(H5Dget_space(d.id()), H5Sclose);
+  hsize_t off[1] = {dims[0]}, cnt[1] = {static_cast<hsize_t>(count)};
+  H5Sselect_hyperslab(fs.id(), H5S_SELECT_SET, off, nullptr, cnt, nullptr);
+  Handle mem(H5Screate_simple(1, cnt, nullptr), H5Sclose);
+  if (H5Dwrite(d.id(), type, mem.id(), fs.id(), H5P_DEFAULT, v) < 0)
+    throw InputError(f.path() + ": " + dset + ": append failed");
+}
+}  // namespace
+
+void File::append(const std::string& dset, const double* v, long count) {
+  append_1d(*this, id(), dset, H5T_NATIVE_DOUBLE, v, count);
+}
+void File::append_u8(const std::string& dset, const std::uint8_t* v, long count) {
+  append_1d(*this, id(), dset, H5T_NATIVE_UINT8, v, count);
+}
+
+void File::set_attr(const std::string& obj, const std::string& name, const std::string& value) {
+  if (H5Aexists_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT);
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.id(), value.empty() ? 1 : value.size());
+  H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate_by_name(id(), obj.c_str(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                             H5P_DEFAULT),
+           H5Aclose);
+  if (!a) fail(obj, "cannot write attribute " + name);
+  const std::string v = value.empty() ? std::string(1, '\0') : value;
+  H5Awrite(a.id(), type.id(), v.data());
+}
+
+void File::set_attr(const std::string& obj, const std::string& name, double value) {
+  if (H5Aexists_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate_by_name(id(), obj.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT,
+                             H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose);
+  if (!a) fail(obj, "cannot write attribute " + name);
+  H5Awrite(a.id(), H5T_NATIVE_DOUBLE, &value);
+}
+
+bool File::has_attr(const std::string& obj, const std::string& name) const {
+  return exists(obj) && H5Aexists_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::string File::attr_string(const std::string& obj, const std::string& name) const {
+  if (!has_attr(obj, name)) fail(obj, "attribute '" + name + "' missing");
+  Handle a(H5Aopen_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(a.id()), H5Tclose);
+  if (H5Tget_class(type.id()) != H5T_STRING) fail(obj, "attribute '" + name + "' is not a string");
+  if (H5Tis_variable_str(type.id()) > 0) {
+    char* s = nullptr;
+    Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mt.id(), H5T_VARIABLE);
+    H5Aread(a.id(), mt.id(), &s);
+    std::string out = s ? s : "";
+    H5free_memory(s);
+    return out;
+  }
+  std::string s(H5Tget_size(type.id()), '\0');
+  H5Aread(a.id(), type.id(), s.data());
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+double File::attr_double(const std::string& obj, const std::string& name) const {
+  if (!has_attr(obj, name)) fail(obj, "attribute '" + name + "' missing");
+  Handle a(H5Aopen_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  double v = 0;
+  if (H5Aread(a.id(), H5T_NATIVE_DOUBLE, &v) < 0) fail(obj, "attribute '" + name + "' is not a number");
+  return v;
+}
+
+}  // namespace annsph::h5

@@ -1,0 +1,66 @@
+#pragma once
+// Thin RAII layer over the HDF5 C API: the handful of operations every stage needs (1-D double
+// datasets with a `units` attribute, string attributes, groups, streaming by slabs). Errors are
+// InputErrors naming the file and the object.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace annsph::h5 {
+
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle();
+  hid_t id() const { return id_; }
+  explicit operator bool() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+class File {
+ public:
+  static File open_read(const std::string& path);
+  static File open_rw(const std::string& path);
+  static File create(const std::string& path);  // truncates: callers write to a temp path
+  const std::string& path() const { return path_; }
+  hid_t id() const { return h_.id(); }
+
+  bool exists(const std::string& obj) const;  // path like "/a/b"; intermediate groups checked
+  void ensure_group(const std::string& group);
+  std::vector<std::string> children(const std::string& group) const;
+
+  void write(const std::string& dset, const std::vector<double>& v, const std::string& units);
+  void write_u8(const std::string& dset, const std::vector<std::uint8_t>& v, const std::string& units);
+  std::vector<double> read(const std::string& dset) const;
+  long length(const std::string& dset) const;                 // 1-D datasets only
+  void read_slab(const std::string& dset, long offset, long count, double* out) const;
+
+  // Extendible 1-D dataset for streaming writes.
+  void create_extendible(const std::string& dset, const std::string& units, bool u8 = false);
+  void append(const std::string& dset, const double* v, long count);
+  void append_u8(const std::string& dset, const std::uint8_t* v, long count);
+
+  void set_attr(const std::string& obj, const std::string& name, const std::string& value);
+  void set_attr(const std::string& obj, const std::string& name, double value);
+  bool has_attr(const std::string& obj, const std::string& name) const;
+  std::string attr_string(const std::string& obj, const std::string& name) const;
+  double attr_double(const std::string& obj, const std::string& name) const;
+
+ private:
+  File(Handle h, std::string path) : h_(std::move(h)), path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string& obj, const std::string& what) const;
+  Handle h_;
+  std::string path_;
+};
+
+}  // namespace annsph::h5

@@ -1,0 +1,70 @@
+#pragma once
+// A fully connected feed-forward net of any layer sizes as MODEL.md section 7 defines it:
+// Leaky ReLU (slope 0.01) hidden layers, sigmoid output layer, min-max normalisation of
+// inputs and outputs (eqs. 25-27). Value type: copyable, immutable once built except through
+// parameters(), which the trainer uses; the trainer, eos-query and the solver all evaluate
+// through this one class, so they can never disagree.
+#include <Eigen/Core>
+#include <vector>
+
+namespace annsph::eos {
+
+inline constexpr double kLeakySlope = 0.01;
+
+struct Range {
+  double min = 0, max = 1;
+  double span() const { return max - min; }
+  bool contains(double x) const { return x >= min && x <= max; }
+};
+
+class AnnNet {
+ public:
+  // sizes = N1..NL (input layer included, so sizes.size() == L >= 2).
+  // weights[j] is N(j+2) x N(j+1) (row k = neuron k's incoming weights, as in the file);
+  // biases[j] has N(j+2) entries. Throws InputError on inconsistent shapes or ranges.
+  AnnNet(std::vector<int> sizes, std::vector<Eigen::MatrixXd> weights,
+         std::vector<Eigen::VectorXd> biases, std::vector<Range> input_ranges,
+         std::vector<Range> output_ranges);
+
+  // All weights and biases zero, ranges [0,1]: a shape for the trainer to fill.
+  static AnnNet zeros(const std::vector<int>& sizes);
+
+  int layers() const { return static_cast<int>(sizes_.size()); }
+  const std::vector<int>& sizes() const { return sizes_; }
+  int inputs() const { return sizes_.front(); }
+  int outputs() const { return sizes_.back(); }
+  int parameter_count() const;
+  int max_width() const { return max_width_; }
+
+  const Eigen::MatrixXd& weights(int j) const { return weights_[j]; }  // j = 0..L-2
+  const Eigen::VectorXd& biases(int j) const { return biases_[j]; }
+  const std::vector<Range>& input_ranges() const { return in_range_; }
+  const std::vector<Range>& output_ranges() const { return out_range_; }
+
+  // Flat parameter vector (per layer: weights row-major, then biases) for optimisers.
+  Eigen::VectorXd parameters() const;
+  void set_parameters(const Eigen::VectorXd& p);
+  void set_ranges(std::vector<Range> input_ranges, std::vector<Range> output_ranges);
+
+  // One state, physical units. jac (optional) receives d y_o / d x_i, row-major NL x N1.
+  void evaluate(const double* x, double* y, double* jac = nullptr) const;
+
+  // Many states, structure of arrays: x[i] points at n values of input i, y[o] at n values of
+  // output o; jac (optional) holds NL*N1 pointers, jac[o*N1+i] -> n values of d y_o/d x_i.
+  void evaluate_batch(int n, const double* const* x, double* const* y,
+                      double* const* jac = nullptr) const;
+
+ private:
+  void rebuild_packed();
+  std::vector<int> sizes_;
+  std::vector<Eigen::MatrixXd> weights_;
+  std::vector<Eigen::VectorXd> biases_;
+  std::vector<Range> in_range_, out_range_;
+  // Column-major copies, one contiguous block per layer, so the inner loop runs over output
+  // neurons with unit stride (vectorises for any width).
+  std::vector<std::vector<double>> packed_w_;
+  std::vector<std::vector<double>> packed_rows_;  // row-major copies for the batched kernel
+  int max_width_ = 0;
+};
+
+}  // namespace annsph::eos

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The README's main job: install dependencies, build, run the default pipeline.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+make -C pipelines PRESET="${PRESET:-default}" all

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "annsph/common/atomic_file.hpp"
+#include "annsph/common/hdf5_io.hpp"
+#include "annsph/common/json_reader.hpp"
+#include "test_nets.hpp"
+
+using namespace annsph;
+
+TEST(AtomicFile, FailedWriteLeavesTheOldFile) {
+  const auto dir = annsph::testing::temp_dir("atomic");
+  const auto p = dir / "out.txt";
+  write_text_atomically(p, [](std::ostream& o) { o << "old\n"; });
+  EXPECT_THROW(write_text_atomically(p, [](std::ostream& o) {
+                 o << "half";
+                 throw InputError("interrupted");
+               }),
+               InputError);
+  EXPECT_EQ(read_text_file(p), "old\n");
+  size_t files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir)) (void)e, ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left behind
+}
+
+TEST(JsonReader, ErrorsNameFileAndPath) {
+  const nlohmann::json j = {{"rod", {{"length_m", -1.0}, {"lenght", 2}}}, {"name", "x"}};
+  const JsonReader r(j, "scene.json");
+  try {
+    r.child("rod").positive("length_m");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "scene.json: /rod/length_m: expected a positive number, got -1.0");
+  }
+  try {
+    r.child("rod").reject_unknown({"length_m"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/rod/lenght: unknown key"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(r.one_of("name", {"x", "y"}), "x");
+  EXPECT_THROW(r.one_of("name", {"y"}), InputError);
+  EXPECT_EQ(r.number("missing", 3.0), 3.0);
+  EXPECT_THROW(r.number("missing"), InputError);
+  const auto dir = annsph::testing::temp_dir("json");
+  std::ofstream(dir / "bad.json") << "{\n  \"a\": 1,\n  \"b\": ]\n}\n";
+  try {
+    JsonReader::parse_file((dir / "bad.json").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json:3:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Hdf5, DatasetsUnitsAndStreaming) {
+  const auto dir = annsph::testing::temp_dir("h5");
+  const std::string p = (dir / "x.h5").string();
+  {
+    auto f = h5::File::create(p);
+    f.write("/g/a", {1, 2, 3}, "Pa");
+    f.create_extendible("/s", "K");
+    const double v[2] = {4, 5};
+    f.append("/s", v, 2);
+    f.append("/s", v, 1);
+    f.set_attr("/", "note", "hello");
+  }
+  const auto f = h5::File::open_read(p);
+  EXPECT_EQ(f.read("/g/a"), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(f.attr_string("/g/a", "units"), "Pa");
+  EXPECT_EQ(f.read("/s"), (std::vector<double>{4, 5, 4}));
+  EXPECT_EQ(f.attr_string("/", "note"), "hello");
+  EXPECT_TRUE(f.exists("/g/a"));
+  EXPECT_FALSE(f.exists("/g/b/c"));
+  EXPECT_THROW(f.read("/nope"), InputError);
+  EXPECT_THROW(h5::File::open_read((dir / "none.h5").string()), InputError);
+}
