@@ -1,0 +1,145 @@
+#include "isotherm_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "lammps_session.hpp"
+
+namespace annsph::md {
+
+const char* to_string(Branch b) { return b == Branch::Compression ? "compression" : "tension"; }
+
+namespace {
+constexpr double kAngstrom = 1e-10;
+constexpr double kPs = 1e-12;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+// LAMMPS metal units: Angstrom, ps, eV, bar. Converted here and nowhere else.
+std::string lammps_setup_commands(const MdConfig& c, double a0_m) {
+  std::ostringstream s;
+  const int R = c.repeat;
+  s << "units metal\natom_style atomic\nboundary p p p\n"
+    << "lattice fcc " << num(a0_m / kAngstrom) << "\n"
+    << "region box block 0 " << R << " 0 " << R << " 0 " << R << "\n"
+    << "create_box " << c.elements.size() << " box\ncreate_atoms 1 box\n";
+  for (size_t i = 0; i < c.elements.size(); ++i) s << "mass " << i + 1 << " " << num(c.masses_amu[i]) << "\n";
+  int k = 0;
+  for (const auto& [el, x] : c.alloy_fractions) {
+    int type = 0;
+    for (size_t i = 0; i < c.elements.size(); ++i)
+      if (c.elements[i] == el) type = static_cast<int>(i) + 1;
+    // host atoms become `el` at fraction x of the original host count
+    s << "set type 1 type/fraction " << type << " " << num(x) << " " << c.seed + 17 * ++k << "\n";
+  }
+  s << "pair_style " << c.pair_style << "\npair_coeff * * " << c.potential_file;
+  for (const auto& e : c.elements) s << " " << e;
+  s << "\nneighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
+    << "timestep " << num(c.timestep_s / kPs) << "\n"
+    << "thermo_style custom step temp press pe ke etotal vol lx\nthermo 1000\n";
+  return s.str();
+}
+
+StaticReference compute_static_reference(MPI_Comm comm, const MdConfig& c, const std::string& log) {
+  LammpsSession l(comm, log);
+  l.commands(lammps_setup_commands(c, c.a0_guess_m));
+  l.commands("fix relax all box/relax iso 0.0 vmax 0.001\nminimize 0 1e-12 10000 100000\nunfix relax\n"
+             "minimize 0 1e-12 10000 100000\nrun 0");
+  StaticReference r;
+  r.natoms = l.natoms();
+  r.a0_m = l.thermo("lx") / c.repeat * kAngstrom;
+  r.E0_J_per_atom = l.thermo("pe") / r.natoms * kEv;
+  return r;
+}
+
+Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, double T_K, Branch b,
+                 const std::string& log, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LammpsSession l(comm, log);
+  l.commands(lammps_setup_commands(c, ref.a0_m));
+  const double dt = c.timestep_s;
+  const long neq = std::max<long>(c.block_steps, std::lround(c.equilibration_s / dt));
+  const std::string T = num(T_K), tdamp = num(c.thermostat_damping_s / kPs), pdamp = num(c.barostat_damping_s / kPs);
+
+  // Zero-pressure state at T: NPT, then the box set to its time-averaged size.
+  l.command("velocity all create " + num(2 * T_K) + " " + std::to_string(c.seed + static_cast<long>(T_K)) +
+            " mom yes rot yes dist gaussian");
+  l.command("fix eq all npt temp " + T + " " + T + " " + tdamp + " iso 0 0 " + pdamp);
+  l.command("run " + std::to_string(neq));
+  l.command("variable lxv equal lx");
+  l.command("fix lxavg all ave/time " + std::to_string(c.sample_every_steps) + " " +
+            std::to_string(neq / c.sample_every_steps) + " " + std::to_string(neq / c.sample_every_steps * c.sample_every_steps) +
+            " v_lxv");
+  l.command("run " + std::to_string(neq / c.sample_every_steps * c.sample_every_steps));
+  const double L0 = l.fix_scalar("lxavg");
+  l.commands("unfix lxavg\nunfix eq");
+  l.command("change_box all x final 0 " + num(L0) + " y final 0 " + num(L0) + " z final 0 " + num(L0) +
+            " remap units box");
+  l.command("fix nvt all nvt temp " + T + " " + T + " " + tdamp);
+  l.command("run " + std::to_string(neq / 2));
+
+  Curve cv;
+  cv.natoms = l.natoms();
+  const double m_total = mean_atom_mass_kg(c) * cv.natoms;
+  const double V0 = std::pow(L0 * kAngstrom, 3);
+  cv.rho0 = m_total / V0;
+
+  const double sign = b == Branch::Compression ? -1.0 : 1.0;
+  const double erate_ps = sign * c.strain_rate_per_s * kPs;
+  // Strain at which to stop for certain: compression to roughly 0.6 V0 covers 100 GPa in Cu.
+  const double strain_cap = b == Branch::Compression ? 0.25 : c.max_tension_strain;
+  const long total = std::lround(strain_cap / (c.strain_rate_per_s * dt));
+  const long nblocks = std::max<long>(1, total / c.block_steps);
+  l.command("reset_timestep 0");  // fix deform and the block averages count from here
+  l.command("fix def all deform 1 x erate " + num(erate_ps) + " y erate " + num(erate_ps) + " z erate " +
+            num(erate_ps) + " remap x");
+  l.commands("variable p equal press\nvariable e equal etotal\nvariable t equal temp\nvariable v equal vol");
+  l.command("fix blk all ave/time " + std::to_string(c.sample_every_steps) + " " +
+            std::to_string(c.block_steps / c.sample_every_steps) + " " + std::to_string(c.block_steps) +
+            " v_p v_e v_t v_v");
+  double Pmin = 0;
+  int last_report = -1;
+  for (long k = 1; k <= nblocks; ++k) {
+    l.command("run " + std::to_string(c.block_steps) + " start 0 stop " + std::to_string(nblocks * c.block_steps) +
+              (k == 1 ? " post no" : " pre no post no"));  // setup once, then skip it
+    const double P = l.fix_vector("blk", 0) * kBar, e = l.fix_vector("blk", 1), Tb = l.fix_vector("blk", 2),
+                 V = l.fix_vector("blk", 3) * 1e-30;
+    // block-mean strain: the midpoint of the block
+    cv.strain.push_back(erate_ps * (k - 0.5) * c.block_steps * dt / kPs);
+    cv.rho.push_back(m_total / V);
+    cv.E.push_back((e * kEv / cv.natoms - ref.E0_J_per_atom) / mean_atom_mass_kg(c));
+    cv.P.push_back(P);
+    cv.T.push_back(Tb);
+    cv.atom_steps += cv.natoms * c.block_steps;
+    double frac = static_cast<double>(k) / nblocks;
+    bool done = false;
+    if (b == Branch::Compression) {
+      frac = std::max(frac, P / c.max_pressure_Pa);
+      done = P >= c.max_pressure_Pa;
+    } else {
+      Pmin = std::min(Pmin, P);
+      // tension released by at least a quarter: a void has nucleated
+      done = Pmin < -1e9 && P > 0.75 * Pmin;
+    }
+    const int pct = static_cast<int>(std::min(1.0, frac) * 10);
+    if (progress && (pct != last_report || done)) {
+      last_report = pct;
+      std::ostringstream st;
+      st.precision(3);
+      st << "P = " << P / 1e9 << " GPa, strain " << cv.strain.back();
+      progress(std::min(1.0, frac), st.str());
+    }
+    if (done) break;
+  }
+  cv.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return cv;
+}
+
+}  // namespace annsph::md

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "annsph/common/hdf5_io.hpp"
+#include "run_command.hpp"
+#include "test_nets.hpp"
+
+using namespace annsph;
+using namespace annsph::testing;
+
+namespace {
+// 108 atoms, fast rate: seconds per run, same protocol as the presets.
+const char* kTiny = R"({
+  "potential": {"pair_style": "eam/alloy", "file": "Cu_mishin1.eam.alloy"},
+  "lattice": {"repeat": 3},
+  "temperatures_K": [300, 600],
+  "validation_temperatures_K": [],
+  "strain_rate_per_s": 5e10,
+  "timestep_s": 2e-15,
+  "equilibration_s": 2e-12,
+  "block_steps": 20,
+  "sample_every_steps": 2,
+  "seed": 7
+})";
+
+std::string md(const std::string& args) { return std::string(MD_ISOTHERMS_EXE) + " " + args; }
+}  // namespace
+
+class MdIsotherms : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir = new std::filesystem::path(temp_dir("mdcli"));
+    std::ofstream(*dir / "tiny.json") << kTiny;
+    const auto r = run(md("--config " + (*dir / "tiny.json").string() + " --out " + (*dir / "a.h5").string()));
+    ASSERT_EQ(r.code, 0) << r.output;
+    output = new std::string(r.output);
+  }
+  static std::filesystem::path* dir;
+  static std::string* output;
+};
+std::filesystem::path* MdIsotherms::dir = nullptr;
+std::string* MdIsotherms::output = nullptr;
+
+TEST_F(MdIsotherms, TinyIsothermIsPhysicalAndInSI) {
+  const auto f = h5::File::open_read((*dir / "a.h5").string());
+  const auto rho = f.read("/isotherms/T300K/rho"), P = f.read("/isotherms/T300K/P"), K = f.read("/isotherms/T300K/K"),
+             E = f.read("/isotherms/T300K/E");
+  ASSERT_GT(rho.size(), 60u);
+  for (size_t i = 1; i < rho.size(); ++i) {
+    EXPECT_GT(rho[i], rho[i - 1]);
+    EXPECT_GT(P[i], P[i - 1] - 0.3e9) << "P must rise with density (block noise aside) at " << i;
+  }
+  EXPECT_LT(P.front(), -5e9);  // tension down to several GPa before cavitation
+  EXPECT_GT(P.back(), 99e9);   // compression to the configured 100 GPa
+  // SI: density of copper, energies of order 1e5 J/kg at 300 K
+  EXPECT_GT(rho[rho.size() / 3], 6000);
+  EXPECT_LT(rho[rho.size() / 3], 12000);
+  for (double e : E) EXPECT_GT(e, 0);
+  // K against a finite difference of the raw curve (over +-5 blocks, as noisy as the data)
+  for (size_t i = 10; i + 10 < rho.size(); i += 15) {
+    const double fd = rho[i] * (P[i + 5] - P[i - 5]) / (rho[i + 5] - rho[i - 5]);
+    EXPECT_NEAR(K[i], fd, 0.15 * fd + 5e9) << i;
+  }
+  for (const char* d : {"rho", "E", "P", "T", "K"}) EXPECT_TRUE(f.has_attr(std::string("/dataset/") + d, "units"));
+  EXPECT_EQ(f.attr_string("/dataset/rho", "units"), "kg/m^3");
+  EXPECT_EQ(f.attr_string("/dataset/E", "units"), "J/kg");
+  EXPECT_EQ(f.attr_string("/dataset/P", "units"), "Pa");
+  EXPECT_EQ(f.attr_string("/", "potential_file"), "/usr/share/lammps/potentials/Cu_mishin1.eam.alloy");
+  EXPECT_NE(output->find("training pairs"), std::string::npos);
+}
+
+TEST_F(MdIsotherms, InterruptedRunResumesToTheSameData) {
+  const std::string cfg = (*dir / "tiny.json").string(), out = (*dir / "b.h5").string();
+  // kill -9 once the first run's part file exists
+  const auto k = run("( " + md("--config " + cfg + " --out " + out) + " > " + (*dir / "b.log").string() +
+                     " 2>&1 & pid=$!; for i in $(seq 600); do [ -f " + out + ".parts/T300K_compression.h5 ] && break; "
+                     "sleep 0.1; done; kill -9 $pid; wait $pid ) ");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto r = run(md("--config " + cfg + " --out " + out));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("done earlier"), std::string::npos) << r.output;
+  const auto a = h5::File::open_read((*dir / "a.h5").string()), b = h5::File::open_read(out);
+  for (const char* d : {"/dataset/rho", "/dataset/E", "/dataset/P", "/dataset/T", "/dataset/K"}) EXPECT_EQ(a.read(d), b.read(d)) << d;
+}
+
+TEST_F(MdIsotherms, ConfigErrorsStopBeforeLammps) {
+  std::ofstream(*dir / "bad.json") << R"({"potential": {"file": "Cu_mishin1.eam.alloy"}, "temperatures_K": [-1]})";
+  const auto r = run(md("--config " + (*dir / "bad.json").string() + " --out " + (*dir / "c.h5").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/temperatures_K/0"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(*dir / "c.h5.parts"));
+}
