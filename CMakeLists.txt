@@ -35,7 +35,8 @@ endif()
 # -std=c++20 (no GNU extensions) turns off FMA contraction in GCC; the kernels want it.
 target_compile_options(annsph_flags INTERFACE -ffp-contract=fast)
 if(ANNSPH_NATIVE)
-  target_compile_options(annsph_flags INTERFACE -march=native)
+  # GCC 12 warns inside its own AVX-512 intrinsics headers when Eigen uses them (false positive).
+  target_compile_options(annsph_flags INTERFACE -march=native -Wno-maybe-uninitialized)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

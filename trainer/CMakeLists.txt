@@ -1,0 +1,9 @@
+# trainer: backpropagation with Eigen; optimisers LM (default), L-BFGS (LBFGSpp), Adam.
+add_library(annsph_trainer STATIC
+  src/train_config.cpp src/train_data.cpp src/objective.cpp src/training_monitor.cpp
+  src/levenberg_marquardt.cpp src/lbfgs.cpp src/adam.cpp src/train_eos.cpp)
+target_include_directories(annsph_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(annsph_trainer PUBLIC annsph_eos OpenMP::OpenMP_CXX)
+
+add_executable(eos-train tools/eos_train.cpp)
+target_link_libraries(eos-train PRIVATE annsph_trainer CLI11::CLI11)

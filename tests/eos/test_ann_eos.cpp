@@ -7,7 +7,7 @@
 #include "test_nets.hpp"
 
 using namespace annsph;
-using namespace annsph::testing;
+using namespace annsph::test;
 
 TEST(AnnEos, RangePolicies) {
   eos::AnnEos e(KnownNet().net(), eos::RangePolicy::Error);

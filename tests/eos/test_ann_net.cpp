@@ -3,7 +3,7 @@
 #include "test_nets.hpp"
 
 using namespace annsph;
-using namespace annsph::testing;
+using namespace annsph::test;
 
 namespace {
 std::vector<std::vector<double>> sample_states(int n, std::uint64_t seed, const eos::AnnNet& net) {

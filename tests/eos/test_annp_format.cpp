@@ -7,7 +7,7 @@
 #include "test_nets.hpp"
 
 using namespace annsph;
-using namespace annsph::testing;
+using namespace annsph::test;
 
 namespace {
 std::string to_text(const eos::AnnNet& net) {

@@ -10,7 +10,7 @@
 using namespace annsph;
 
 TEST(AtomicFile, FailedWriteLeavesTheOldFile) {
-  const auto dir = annsph::testing::temp_dir("atomic");
+  const auto dir = annsph::test::temp_dir("atomic");
   const auto p = dir / "out.txt";
   write_text_atomically(p, [](std::ostream& o) { o << "old\n"; });
   EXPECT_THROW(write_text_atomically(p, [](std::ostream& o) {
@@ -43,7 +43,7 @@ TEST(JsonReader, ErrorsNameFileAndPath) {
   EXPECT_THROW(r.one_of("name", {"y"}), InputError);
   EXPECT_EQ(r.number("missing", 3.0), 3.0);
   EXPECT_THROW(r.number("missing"), InputError);
-  const auto dir = annsph::testing::temp_dir("json");
+  const auto dir = annsph::test::temp_dir("json");
   std::ofstream(dir / "bad.json") << "{\n  \"a\": 1,\n  \"b\": ]\n}\n";
   try {
     JsonReader::parse_file((dir / "bad.json").string());
@@ -54,7 +54,7 @@ TEST(JsonReader, ErrorsNameFileAndPath) {
 }
 
 TEST(Hdf5, DatasetsUnitsAndStreaming) {
-  const auto dir = annsph::testing::temp_dir("h5");
+  const auto dir = annsph::test::temp_dir("h5");
   const std::string p = (dir / "x.h5").string();
   {
     auto f = h5::File::create(p);

@@ -10,7 +10,7 @@
 #include "test_nets.hpp"
 
 using namespace annsph;
-using namespace annsph::testing;
+using namespace annsph::test;
 
 class EosQuery : public ::testing::Test {
  protected:

@@ -4,7 +4,7 @@
 #include "test_nets.hpp"
 
 using namespace annsph;
-using namespace annsph::testing;
+using namespace annsph::test;
 
 TEST(Inverse, EGivenRhoTRecoversTheState) {
   const eos::AnnEos e(KnownNet().net());

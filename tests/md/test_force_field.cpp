@@ -27,14 +27,14 @@ double static_pressure(const MdConfig& c, double a0_m, const std::string& log) {
 }  // namespace
 
 TEST(ForceField, MishinCuLatticeConstantAndCohesiveEnergy) {
-  const auto dir = annsph::testing::temp_dir("ff");
+  const auto dir = annsph::test::temp_dir("ff");
   const auto r = compute_static_reference(MPI_COMM_SELF, cu("eam/alloy", "Cu_mishin1.eam.alloy"), (dir / "ref.log").string());
   EXPECT_NEAR(r.a0_m * 1e10, 3.615, 0.001);          // Mishin et al. 2001
   EXPECT_NEAR(-r.E0_J_per_atom / kEv, 3.54, 0.001);
 }
 
 TEST(ForceField, AdpAlCuAndMishinEamAgreeForPureCopper) {
-  const auto dir = annsph::testing::temp_dir("ff2");
+  const auto dir = annsph::test::temp_dir("ff2");
   const auto eam = cu("eam/alloy", "Cu_mishin1.eam.alloy");
   // AlCu.adp lists Al then Cu; a pure-Cu box uses type 1 mapped to Cu
   const auto adp = cu("adp", "AlCu.adp", {"Cu"});

@@ -7,7 +7,7 @@
 #include "test_nets.hpp"
 
 using namespace annsph;
-using namespace annsph::testing;
+using namespace annsph::test;
 
 namespace {
 // 108 atoms, fast rate: seconds per run, same protocol as the presets.

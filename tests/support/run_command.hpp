@@ -5,7 +5,7 @@
 #include <string>
 #include <sys/wait.h>
 
-namespace annsph::testing {
+namespace annsph::test {
 
 struct CommandResult {
   int code = -1;
@@ -24,4 +24,4 @@ inline CommandResult run(const std::string& cmd) {
   return r;
 }
 
-}  // namespace annsph::testing
+}  // namespace annsph::test

@@ -14,7 +14,7 @@
 #include "annsph/eos/ann_net.hpp"
 #include "annsph/eos/net_init.hpp"
 
-namespace annsph::testing {
+namespace annsph::test {
 
 inline std::vector<eos::Range> eos_inputs() { return {{7000, 10000}, {-2e5, 1.5e6}}; }
 inline std::vector<eos::Range> eos_outputs() { return {{-2e10, 1.2e11}, {50, 1200}, {5e10, 6e11}}; }
@@ -84,4 +84,4 @@ inline std::string fmt_double(double v) {
 
 inline double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
 
-}  // namespace annsph::testing
+}  // namespace annsph::test

@@ -1,0 +1,5 @@
+add_executable(test_trainer test_objective.cpp test_eos_train.cpp)
+target_link_libraries(test_trainer PRIVATE annsph_trainer annsph_test_support GTest::gtest_main)
+target_compile_definitions(test_trainer PRIVATE EOS_TRAIN_EXE="$<TARGET_FILE:eos-train>" EOS_QUERY_EXE="$<TARGET_FILE:eos-query>")
+add_dependencies(test_trainer eos-train eos-query)
+gtest_discover_tests(test_trainer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS trainer)

@@ -1,0 +1,64 @@
+#include "training_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace annsph::trainer {
+
+Errors relative_errors(const Objective& obj, const Eigen::VectorXd& p, const Batch& b, const Normaliser& nz) {
+  Errors e;
+  if (b.n() == 0) return e;
+  const Eigen::MatrixXd Z = obj.predict(p, b.X);
+  for (int o = 0; o < 3; ++o) {
+    // back to physical units, then relative to the unpadded data range of that output
+    const double scale = nz.out[o].span() / nz.out_data[o].span();
+    const Eigen::ArrayXd d = (Z.row(o) - b.Y.row(o)).array().abs() * scale;
+    e.mean[o] = d.mean();
+    e.max[o] = d.maxCoeff();
+  }
+  return e;
+}
+
+TrainingMonitor::TrainingMonitor(const Objective& obj, const Normaliser& nz, const Batch& train, const Batch& heldout,
+                                 const Batch& validation, const TrainConfig& cfg,
+                                 std::function<void(const CurveRow&)> on_row)
+    : obj_(obj), nz_(nz), train_(train), heldout_(heldout), validation_(validation), cfg_(cfg),
+      on_row_(std::move(on_row)), t0_(std::chrono::steady_clock::now()) {}
+
+double TrainingMonitor::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+void TrainingMonitor::start_restart(int restart) {
+  restart_ = restart;
+  since_best_ = 0;
+  restart_best_ = 1e300;
+  restart_t0_ = std::chrono::steady_clock::now();
+}
+
+double TrainingMonitor::score(const CurveRow& r) const {
+  return heldout_.n() > 0 ? r.heldout.mean_all() : r.train.mean_all();
+}
+
+bool TrainingMonitor::record(int iteration, double loss, const Eigen::VectorXd& p) {
+  CurveRow row{elapsed_s(), restart_, iteration, loss, relative_errors(obj_, p, train_, nz_),
+               relative_errors(obj_, p, heldout_, nz_), relative_errors(obj_, p, validation_, nz_)};
+  curve_.push_back(row);
+  if (on_row_) on_row_(row);
+  const double s = score(row);
+  if (s < restart_best_) {
+    restart_best_ = s;
+    since_best_ = 0;
+  } else {
+    ++since_best_;
+  }
+  if (s < best_score_) {
+    best_score_ = s;
+    best_p_ = p;
+  }
+  const double restart_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - restart_t0_).count();
+  return iteration >= cfg_.max_iterations || restart_s >= cfg_.max_seconds || since_best_ >= cfg_.patience ||
+         (cfg_.target_mean_error > 0 && s <= cfg_.target_mean_error) || !std::isfinite(loss);
+}
+
+}  // namespace annsph::trainer

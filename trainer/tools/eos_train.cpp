@@ -1,0 +1,90 @@
+// eos-train: fits the ANN EOS to the md stage's training set and exports Cu.EOS.ANNp + sidecar.
+//   eos-train --data DATA.h5 --out Cu.EOS.ANNp [--config TRAIN.json] [--curve CURVE.csv]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "annsph/common/error.hpp"
+#include "annsph/common/json_reader.hpp"
+#include "annsph/common/provenance.hpp"
+#include "annsph/eos/annp_format.hpp"
+#include "annsph/eos/sidecar.hpp"
+#include "train_eos.hpp"
+
+using namespace annsph;
+using namespace annsph::trainer;
+
+namespace {
+nlohmann::json errors_json(const Errors& e) {
+  nlohmann::json j;
+  const char* q[3] = {"P", "T", "K"};
+  for (int o = 0; o < 3; ++o) j[q[o]] = {{"mean", e.mean[o]}, {"max", e.max[o]}};
+  return j;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Train the ANN equation of state (rho, E) -> (P, T, K) on an md-isotherms data set"};
+  std::string data, out, config, curve;
+  app.add_option("--data", data, "training set (HDF5 from md-isotherms)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", out, "EOS file to write (Cu.EOS.ANNp format; FILE.json sidecar beside it)")->required();
+  app.add_option("--config", config, "training config (JSON); defaults: trainer/presets/default.json")
+      ->check(CLI::ExistingFile);
+  app.add_option("--curve", curve, "learning curve CSV (default: OUT.curve.csv)");
+  CLI11_PARSE(app, argc, argv);
+  if (curve.empty()) curve = out + ".curve.csv";
+  try {
+    const TrainConfig cfg = config.empty() ? train_config_from_json(nlohmann::json::object(), "(defaults)")
+                                           : load_train_config(config);
+    const RawSet d = read_raw_set(data, "/dataset", true);
+    const RawSet v = read_raw_set(data, "/validation/dataset", false);
+    std::printf("eos-train: %ld pairs (%ld validation), net", d.size(), v.size());
+    for (int s : cfg.architecture) std::printf(" %d", s);
+    std::printf(", optimiser %s, %d restart(s)\n", cfg.optimizer.c_str(), cfg.restarts);
+    double last_print = -1e9;
+    const auto on_row = [&](const CurveRow& r) {
+      if (r.wall_s - last_print < 2.0 && r.iteration % 50) return;
+      last_print = r.wall_s;
+      const double frac = static_cast<double>(r.iteration) / cfg.max_iterations;
+      std::printf("eos-train: restart %d iter %5d  loss %.3e  train %.3f%% / %.2f%%  held-out %.3f%% / %.2f%%  "
+                  "(mean / max)  %.0f s, ETA <= %.0f s\n",
+                  r.restart, r.iteration, r.loss, 100 * r.train.mean_all(), 100 * r.train.max_all(),
+                  100 * r.heldout.mean_all(), 100 * r.heldout.max_all(), r.wall_s,
+                  std::min(cfg.max_seconds, frac > 0 ? r.wall_s / frac * (1 - frac) : cfg.max_seconds) +
+                      (cfg.restarts - 1 - r.restart) * cfg.max_seconds);
+      std::fflush(stdout);
+    };
+    const TrainResult res = train_eos(cfg, d, v, on_row);
+
+    eos::write_annp_file(out, res.net);
+    eos::Sidecar sc;
+    sc.rho_training = res.normaliser.in[0];
+    sc.E_training = res.normaliser.in[1];
+    sc.errors = {{"definition", "|prediction - target| / (data range of the output)"},
+                 {"train", errors_json(res.train)},
+                 {"heldout", errors_json(res.heldout)}};
+    if (res.has_validation) sc.errors["validation"] = errors_json(res.validation);
+    sc.provenance = provenance_record("eos-train");
+    sc.provenance["data_file"] = data;
+    sc.provenance["data_sha256"] = sha256_file(data);
+    sc.provenance["config"] = cfg.source;
+    sc.provenance["seed"] = cfg.seed;
+    sc.provenance["optimizer"] = cfg.optimizer;
+    sc.provenance["pairs"] = {{"train", res.train_pairs}, {"heldout", res.heldout_pairs}, {"validation", res.validation_pairs}};
+    sc.provenance["wall_s"] = res.wall_s;
+    sc.provenance["learning_curve"] = curve;
+    sc.provenance["output_padding"] = cfg.output_padding;
+    eos::write_sidecar(out, sc);
+    write_learning_curve(curve, res.curve);
+
+    std::printf("eos-train: wrote %s (+ .json sidecar, learning curve %s) in %.1f s\n", out.c_str(), curve.c_str(), res.wall_s);
+    const char* q[3] = {"P", "T", "K"};
+    for (int o = 0; o < 3; ++o)
+      std::printf("eos-train: %s  train %.3f%% / %.2f%%   held-out %.3f%% / %.2f%%   validation %.3f%% / %.2f%%\n", q[o],
+                  100 * res.train.mean[o], 100 * res.train.max[o], 100 * res.heldout.mean[o], 100 * res.heldout.max[o],
+                  100 * res.validation.mean[o], 100 * res.validation.max[o]);
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "eos-train: error: %s\n", e.what());
+    return 2;
+  }
+}
