@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""eos-check stage: evaluates the trained EOS with eos-query (batch mode) on the training and
+validation isotherms of the md stage and writes parity data and error figures (SI units).
+Errors are |prediction - target| / (data range of that output), as eos-train reports them."""
+import argparse, csv, json, os, subprocess, sys
+import h5py
+import numpy as np
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--eos", required=True)
+    ap.add_argument("--query", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    f = h5py.File(a.data, "r")
+    summary = {"definition": "|prediction - target| / (training data range of the output)"}
+    ranges = {q: np.ptp(f["dataset/" + q][:]) for q in ("P", "T", "K")}
+    for name, group in (("training", "dataset"), ("validation", "validation/dataset")):
+        if group not in f:
+            continue
+        rho, E = f[group + "/rho"][:], f[group + "/E"][:]
+        pts = os.path.join(a.out, name + "_points.csv")
+        res = os.path.join(a.out, name + "_eos.csv")
+        with open(pts, "w") as o:
+            o.write("rho_kg_m3,E_J_kg\n")
+            for r, e in zip(rho, E):
+                o.write(f"{r:.17g},{e:.17g}\n")
+        subprocess.run([a.query, "--eos", a.eos, "--in", pts, "--out", res, "--policy", "warn"], check=True)
+        pred = np.genfromtxt(res, delimiter=",", names=True)
+        rows = {"rho_kg_m3": rho, "E_J_kg": E}
+        errs = {}
+        for q, col in (("P", "P_Pa"), ("T", "T_K"), ("K", "K_Pa")):
+            t = f[group + "/" + q][:]
+            rows[q + "_md"] = t
+            rows[q + "_ann"] = pred[col]
+            d = np.abs(pred[col] - t) / ranges[q]
+            errs[q] = {"mean": float(d.mean()), "max": float(d.max())}
+        summary[name] = errs
+        with open(os.path.join(a.out, name + ".csv"), "w", newline="") as o:
+            w = csv.writer(o)
+            w.writerow(["# parity data, SI units (kg/m^3, J/kg, Pa, K)"])
+            w.writerow(list(rows))
+            for i in range(len(rho)):
+                w.writerow([f"{rows[k][i]:.10g}" for k in rows])
+    with open(os.path.join(a.out, "summary.json"), "w") as o:
+        json.dump(summary, o, indent=2)
+    for name in ("training", "validation"):
+        if name in summary:
+            print("eos-check: %-10s " % name + "  ".join(
+                "%s %.3f%% / %.2f%%" % (q, 100 * summary[name][q]["mean"], 100 * summary[name][q]["max"]) for q in "PTK"))
+    return 0
+
+if __name__ == "__main__":
+    sys.exit(main())
