@@ -1,0 +1,13 @@
+# solver: SPH Taylor impact. sph/ (kernel, neighbours, sums, rod), material/ (EOS adapters,
+# elastic, j2, dislocation/), scene/ (JSON), run/ (step and shot), io/ (outputs).
+add_library(annsph_solver STATIC
+  sph/particles.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
+  material/material.cpp material/elastic.cpp material/j2.cpp
+  material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
+  material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
+  scene/scene.cpp run/simulation.cpp run/shot_runner.cpp io/snapshot_xyz.cpp io/checkpoint.cpp)
+target_include_directories(annsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(annsph_solver PUBLIC annsph_eos OpenMP::OpenMP_CXX)
+
+add_executable(sph-taylor tools/sph_taylor.cpp)
+target_link_libraries(sph-taylor PRIVATE annsph_solver CLI11::CLI11)

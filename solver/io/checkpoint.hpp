@@ -1,0 +1,14 @@
+#pragma once
+// Checkpoints (HDF5, SI): every particle field, the material's internal variables, time, step
+// and the gauge calibration; written atomically so an interrupted write keeps the previous one.
+#include <string>
+
+#include "../run/simulation.hpp"
+
+namespace annsph::io {
+
+void write_checkpoint(const std::string& path, run::Simulation& sim);
+// Loads into a simulation built from the same scene; throws InputError on a mismatch.
+void read_checkpoint(const std::string& path, run::Simulation& sim);
+
+}  // namespace annsph::io

@@ -1,0 +1,15 @@
+#pragma once
+// Extended XYZ snapshots (OVITO reads them directly) with only the requested fields.
+// Positions in m, velocity m/s, von Mises stress Pa (article eq. 39), plastic strain von Mises
+// equivalent (eq. 40), temperature K, density kg/m^3, pressure Pa.
+#include <string>
+#include <vector>
+
+#include "../sph/particles.hpp"
+
+namespace annsph::io {
+
+void write_snapshot_xyz(const std::string& path, const sph::Particles& p, double time,
+                        const std::vector<std::string>& fields);
+
+}  // namespace annsph::io

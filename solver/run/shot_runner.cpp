@@ -1,0 +1,124 @@
+#include "shot_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "../io/checkpoint.hpp"
+#include "../io/snapshot_xyz.hpp"
+#include "annsph/common/atomic_file.hpp"
+#include "annsph/common/provenance.hpp"
+
+namespace annsph::run {
+namespace fs = std::filesystem;
+
+ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool quiet) {
+  const auto& sc = sim.scene();
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  fs::create_directories(fs::path(dir) / "snapshots");
+  const std::string ts_path = (fs::path(dir) / "timeseries.csv").string();
+  std::ofstream ts(ts_path, resumed ? std::ios::app : std::ios::trunc);
+  if (!resumed)
+    ts << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
+  auto row = [&] {
+    const Diagnostics d = sim.diagnostics();
+    char b[256];
+    std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
+                  sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles()), d.max_von_mises,
+                  d.max_temperature);
+    ts << b;
+  };
+  const std::string ckpt = (fs::path(dir) / "checkpoint.h5").string();
+  double next_snap = sc.snapshot_every > 0 ? sim.time() + sc.snapshot_every : 1e300;
+  double next_ckpt = sc.checkpoint_every > 0 ? sim.time() + sc.checkpoint_every : 1e300;
+  double next_progress = 0;
+  int snap_index = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots")) (void)e, ++snap_index;
+  auto snapshot = [&](const std::string& name) {
+    io::write_snapshot_xyz((fs::path(dir) / "snapshots" / name).string(), sim.particles(), sim.time(), sc.snapshot_fields);
+  };
+  double peak_T = 0;
+  ShotOutcome out;
+  double t_out = 0;
+  if (!resumed) row();
+  while (true) {
+    if (sim.time() >= sc.end_time) { out.end_reason = "end time reached"; break; }
+    if (sim.steps() >= sc.max_steps) { out.end_reason = "step limit reached"; break; }
+    if (sim.steps() > 10 && sim.rod_left_anvil()) { out.end_reason = "rod left the anvil"; break; }
+    if (sim.steps() > 10 && sim.rod_at_rest()) { out.end_reason = "rod at rest"; break; }
+    if (auto fail = sim.step()) {
+      out.ok = false;
+      out.end_reason = "failed";
+      nlohmann::json f = {{"step", fail->step}, {"particle", fail->particle}, {"quantity", fail->quantity},
+                          {"detail", fail->detail}, {"time_s", sim.time()},
+                          {"kept", "last good checkpoint.h5 and snapshots are from before this step"}};
+      write_text_atomically(fs::path(dir) / "failure.json", [&](std::ostream& o) { o << f.dump(2) << "\n"; });
+      std::fprintf(stderr, "sph-taylor: stopped at step %ld: particle %zu: %s\n", fail->step, fail->particle,
+                   fail->detail.c_str());
+      out.summary = f;
+      return out;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    if (sim.steps() % sc.timeseries_every == 0) row();
+    const Diagnostics d = (sim.steps() % 20 == 0) ? sim.diagnostics() : Diagnostics{};
+    peak_T = std::max(peak_T, d.max_temperature);
+    if (sim.time() >= next_snap) {
+      char name[64];
+      std::snprintf(name, sizeof name, "snap_%05d.xyz", snap_index++);
+      snapshot(name);
+      next_snap += sc.snapshot_every;
+    }
+    if (sim.time() >= next_ckpt) {
+      io::write_checkpoint(ckpt, sim);
+      next_ckpt += sc.checkpoint_every;
+    }
+    t_out += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!quiet && wall() >= next_progress) {
+      next_progress = wall() + sc.progress_every_s;
+      const double frac = sim.time() / sc.end_time;
+      std::printf("sph-taylor: t = %7.2f us  step %8ld  dt %.3g s  KE %.3g of initial  L = %.3f mm  D = %.3f mm  "
+                  "wall %.0f s  (end time in <= %.0f s)\n",
+                  sim.time() * 1e6, sim.steps(), sim.last_dt(), sim.diagnostics().kinetic / sim.initial_kinetic(),
+                  sim.gauge().length(sim.particles()) * 1e3, sim.gauge().face_diameter(sim.particles()) * 1e3, wall(),
+                  frac > 0 ? wall() * (1 - frac) / frac : 0.0);
+      std::fflush(stdout);
+    }
+  }
+  row();
+  ts.close();
+  snapshot("final.xyz");
+  io::write_checkpoint(ckpt, sim);
+  const Diagnostics d = sim.diagnostics();
+  const auto& p = sim.particles();
+  const double Lf = sim.gauge().length(p), Df = sim.gauge().face_diameter(p);
+  const auto& pt = sim.phase_times();
+  out.summary = {
+      {"units", "SI except where the key says mm"},
+      {"end_reason", out.end_reason},
+      {"final_length_mm", Lf * 1e3},
+      {"final_diameter_mm", Df * 1e3},
+      {"initial_length_mm", sc.length * 1e3},
+      {"initial_diameter_mm", sc.diameter * 1e3},
+      {"radial_strain", 0.5 * ((Df / sc.diameter) * (Df / sc.diameter) - 1)},  // article eq. (41)
+      {"peak_radial_strain_rate_face_per_s", sim.peak_face_strain_rate()},
+      {"peak_temperature_K", std::max(peak_T, d.max_temperature)},
+      {"stop_time_s", sim.time()},
+      {"steps", sim.steps()},
+      {"particles", p.n},
+      {"eos_out_of_range_queries", sim.eos_out_of_range()},
+      {"plasticity_substeps", sim.plastic_substeps()},
+      {"neighbour_builds", sim.neighbour_builds()},
+      {"wall_time_s", wall()},
+      {"time_per_phase_s",
+       {{"neighbours", pt.neighbours}, {"eos", pt.eos}, {"sph_sums", pt.sph}, {"material", pt.material},
+        {"integrate", pt.integrate}, {"output", t_out}}},
+      {"ns_per_particle_step", 1e9 * wall() / std::max<double>(1, static_cast<double>(p.n) * sim.steps())},
+      {"scene", sc.source},
+      {"provenance", provenance_record("sph-taylor")}};
+  write_text_atomically(fs::path(dir) / "summary.json", [&](std::ostream& o) { o << out.summary.dump(2) << "\n"; });
+  return out;
+}
+
+}  // namespace annsph::run

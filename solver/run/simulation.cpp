@@ -1,0 +1,167 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "../material/dislocation/dislocation_material.hpp"
+#include "../material/elastic.hpp"
+#include "../material/j2.hpp"
+#include "../material/tensor3.hpp"
+#include "../sph/rates.hpp"
+
+namespace annsph::run {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_fraction * scene_.spacing) {
+  if (scene_.eos == "ann") {
+    policy_ = eos::parse_range_policy(scene_.eos_policy);
+    // the kernel never throws inside a parallel loop: out-of-range states are counted and the
+    // "error" policy acts on the count after the call
+    auto e = eos::AnnEos::load(scene_.eos_file, policy_ == eos::RangePolicy::Clamp ? eos::RangePolicy::Clamp
+                                                                                 : eos::RangePolicy::Warn);
+    eos_ = std::make_unique<material::AnnSolverEos>(std::move(e));
+  } else {
+    policy_ = eos::RangePolicy::Warn;
+    eos_ = std::make_unique<material::LinearEos>(scene_.linear_rho0, scene_.linear_K0, scene_.linear_cv, scene_.T0);
+  }
+  if (scene_.material == "dislocation") material_ = std::make_unique<material::DislocationMaterial>(scene_.dislocation);
+  else if (scene_.material == "j2") material_ = std::make_unique<material::J2>(scene_.j2);
+  else material_ = std::make_unique<material::Elastic>(scene_.poisson);
+
+  sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);
+  const material::InitialState init = eos_->zero_pressure_state(scene_.T0);  // P = 0 at T0
+  p_.mass = init.rho * std::pow(scene_.spacing, 3) / 2;
+  std::fill(p_.rho.begin(), p_.rho.end(), init.rho);
+  std::fill(p_.E.begin(), p_.E.end(), init.E);
+  std::fill(p_.v[2].begin(), p_.v[2].end(), -scene_.impact_velocity);
+  z_wall_ = scene_.spacing / 4;  // particle centres stay half a plane spacing above the anvil
+  rates_.resize(p_.n);
+  material_->initialise(p_, scene_.orientation_seed);
+  eos_outside_ += eos_->evaluate(p_);
+  gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter);
+  ke0_ = diagnostics().kinetic;
+  nl_.build(p_);
+}
+
+void Simulation::refresh() {
+  eos_->evaluate(p_);
+  nl_.build(p_);
+}
+
+Diagnostics Simulation::diagnostics() const {
+  Diagnostics d;
+  d.min_density = 1e300;
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    const double v2 = p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
+    d.kinetic += 0.5 * p_.mass * v2;
+    d.internal += p_.mass * p_.E[i];
+    double S[9];
+    for (int k = 0; k < 9; ++k) S[k] = p_.S[k][i];
+    d.max_von_mises = std::max(d.max_von_mises, material::von_mises(S));
+    d.max_temperature = std::max(d.max_temperature, p_.T[i]);
+    d.min_density = std::min(d.min_density, p_.rho[i]);
+  }
+  return d;
+}
+
+bool Simulation::rod_at_rest() const { return diagnostics().kinetic < scene_.stop_kinetic_fraction * ke0_; }
+
+bool Simulation::rod_left_anvil() const {
+  const double zmin = *std::min_element(p_.x[2].begin(), p_.x[2].end());
+  if (zmin < z_wall_ + 0.05 * scene_.spacing) return false;
+  for (std::size_t i = 0; i < p_.n; ++i)
+    if (p_.v[2][i] < 0) return false;
+  return steps_ > 0;
+}
+
+std::optional<Failure> Simulation::check_state() const {
+  const double rho_floor = 0.2 * p_.mass * 2 / std::pow(scene_.spacing, 3);
+  const double far = 20 * std::max(scene_.length, scene_.diameter);
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    auto bad = [&](const char* q, double v) {
+      std::ostringstream s;
+      s << q << " = " << v;
+      return Failure{steps_, i, q, s.str()};
+    };
+    if (!std::isfinite(p_.rho[i])) return bad("density", p_.rho[i]);
+    if (p_.rho[i] < rho_floor) return bad("density", p_.rho[i]);
+    if (!std::isfinite(p_.E[i])) return bad("specific energy", p_.E[i]);
+    if (!std::isfinite(p_.P[i])) return bad("pressure", p_.P[i]);
+    for (int d = 0; d < 3; ++d) {
+      if (!std::isfinite(p_.v[d][i])) return bad("velocity", p_.v[d][i]);
+      if (!std::isfinite(p_.x[d][i]) || std::fabs(p_.x[d][i]) > far) return bad("position", p_.x[d][i]);
+    }
+    if (p_.x[2][i] < z_wall_ - 1e-12) return bad("height above the anvil", p_.x[2][i]);
+  }
+  return std::nullopt;
+}
+
+std::optional<Failure> Simulation::step() {
+  auto t0 = Clock::now();
+  nl_.update(p_);
+  times_.neighbours += since(t0);
+
+  t0 = Clock::now();
+  const long outside = eos_->evaluate(p_);
+  eos_outside_ += outside;
+  times_.eos += since(t0);
+  if (outside && scene_.eos_policy == "error") {
+    const auto& box = dynamic_cast<material::AnnSolverEos&>(*eos_).eos();
+    for (std::size_t i = 0; i < p_.n; ++i)
+      if (!box.inside(p_.rho[i], p_.E[i])) {
+        std::ostringstream s;
+        s << "EOS queried outside its training box: rho = " << p_.rho[i] << " kg/m^3, E = " << p_.E[i] << " J/kg";
+        return Failure{steps_, i, "EOS state", s.str()};
+      }
+  }
+  double cmax = 0;
+  for (std::size_t i = 0; i < p_.n; ++i) cmax = std::max(cmax, p_.c[i]);
+  dt_ = scene_.cfl * p_.h / cmax;  // (38)
+
+  t0 = Clock::now();
+  sph::compute_rates(p_, nl_, material_->deviatoric(), rates_);
+  times_.sph += since(t0);
+
+  t0 = Clock::now();
+  const material::StepStats ms = material_->update(p_, rates_.L, dt_);
+  substeps_ += ms.substeps;
+  times_.material += since(t0);
+
+  t0 = Clock::now();
+  const bool euler = scene_.integrator == "euler";
+  const double zw = z_wall_;
+  double face_rate = 0;
+#pragma omp parallel for schedule(static) reduction(max : face_rate)
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      const double v_old = p_.v[d][i];
+      p_.v[d][i] += rates_.dv[d][i] * dt_;
+      p_.x[d][i] += (euler ? v_old : p_.v[d][i]) * dt_;  // explicit Euler (article) or symplectic
+    }
+    p_.rho[i] += rates_.drho[i] * dt_;                             // (32)
+    p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt_;             // (36)
+    if (p_.x[2][i] < zw) {  // rigid, impenetrable, frictionless anvil
+      p_.x[2][i] = zw;
+      if (p_.v[2][i] < 0) p_.v[2][i] = 0;
+    }
+    if (p_.x[2][i] < zw + 0.5 * p_.h) {  // radial strain rate at the impact face, d v_r / d r ~ (L_xx + L_yy)/2
+      face_rate = std::max(face_rate, 0.5 * (rates_.L[0][i] + rates_.L[4][i]));
+    }
+  }
+  peak_face_rate_ = std::max(peak_face_rate_, face_rate);
+  times_.integrate += since(t0);
+  t_ += dt_;
+  ++steps_;
+  if (ms.unconverged) {
+    return Failure{steps_, 0, "plasticity sub-steps",
+                   std::to_string(ms.unconverged) + " particles hit the sub-step cap (max_substeps)"};
+  }
+  return check_state();
+}
+
+}  // namespace annsph::run

@@ -1,0 +1,75 @@
+#pragma once
+// One Taylor shot: state, the step, diagnostics. No I/O here (io/ writes what this exposes).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "../material/eos/solver_eos.hpp"
+#include "../material/material.hpp"
+#include "../scene/scene.hpp"
+#include "../sph/neighbour_list.hpp"
+#include "../sph/particles.hpp"
+#include "../sph/rod_geometry.hpp"
+
+namespace annsph::run {
+
+struct PhaseTimes {  // wall seconds
+  double neighbours = 0, eos = 0, sph = 0, material = 0, integrate = 0, output = 0;
+};
+
+struct Failure {  // why the run stopped early
+  long step;
+  std::size_t particle;
+  std::string quantity, detail;
+};
+
+struct Diagnostics {
+  double kinetic = 0, internal = 0;  // J
+  double max_von_mises = 0, max_temperature = 0, min_density = 0;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(scene::Scene s);
+  const scene::Scene& scene() const { return scene_; }
+  sph::Particles& particles() { return p_; }
+  const sph::Particles& particles() const { return p_; }
+  material::Material& material() { return *material_; }
+  const sph::RodGauge& gauge() const { return gauge_; }
+  void set_gauge(const sph::RodGauge& g) { gauge_ = g; }
+
+  // Advances one step; returns a Failure if the state went bad (nothing is advanced then).
+  std::optional<Failure> step();
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  double last_dt() const { return dt_; }
+  void set_time(double t, long steps) { t_ = t, steps_ = steps; }
+  double initial_kinetic() const { return ke0_; }
+  void set_initial_kinetic(double k) { ke0_ = k; }
+  Diagnostics diagnostics() const;
+  const PhaseTimes& phase_times() const { return times_; }
+  long eos_out_of_range() const { return eos_outside_; }
+  long plastic_substeps() const { return substeps_; }
+  long neighbour_builds() const { return nl_.builds(); }
+  double peak_face_strain_rate() const { return peak_face_rate_; }
+  bool rod_at_rest() const;
+  bool rod_left_anvil() const;
+  void refresh();  // EOS and neighbours after a restart
+
+ private:
+  std::optional<Failure> check_state() const;
+  scene::Scene scene_;
+  sph::Particles p_;
+  sph::Rates rates_;
+  sph::NeighbourList nl_;
+  std::unique_ptr<material::Material> material_;
+  std::unique_ptr<material::SolverEos> eos_;
+  eos::RangePolicy policy_;
+  sph::RodGauge gauge_;
+  double t_ = 0, dt_ = 0, ke0_ = 0, peak_face_rate_ = 0;
+  long steps_ = 0, eos_outside_ = 0, substeps_ = 0;
+  double z_wall_ = 0;
+  PhaseTimes times_;
+};
+
+}  // namespace annsph::run

@@ -1,0 +1,46 @@
+#pragma once
+// A Taylor-impact scene (JSON, validated: errors name the JSON path). SI units, unit in the key.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "../material/dislocation/dislocation_model.hpp"
+#include "../material/j2.hpp"
+
+namespace annsph::scene {
+
+struct Scene {
+  double length = 0.040, diameter = 0.008;  // m
+  double spacing = 4e-4;                    // m, BCC lattice period = smoothing length (MODEL.md 6)
+  double impact_velocity = 92.6;            // m/s, towards the anvil (-z)
+  double T0 = 300;                          // K
+  std::string material = "dislocation";     // dislocation | j2 | elastic
+  double poisson = 0.34;                    // for G from K (MODEL.md 8): dislocation and elastic
+  material::DislocationParams dislocation;
+  material::J2Params j2;
+  std::string eos = "ann";                  // ann | linear
+  std::string eos_file;                     // for ann (resolved relative to the scene file)
+  std::string eos_policy = "warn";          // error | warn | clamp, outside the EOS training box
+  double linear_rho0 = 8930, linear_K0 = 140e9, linear_cv = 385;
+  std::string integrator = "euler";         // euler (the article's) | symplectic
+  double cfl = 0.01;                        // dt = cfl min h / c (MODEL.md 38)
+  double end_time = 150e-6;                 // s
+  double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
+  double skin_fraction = 0.2;               // neighbour-list skin, fraction of h
+  std::uint64_t orientation_seed = 1;
+  long max_steps = 100000000;
+  // outputs
+  long timeseries_every = 50;               // steps
+  double snapshot_every = 0;                // s; 0 = only the final state
+  std::vector<std::string> snapshot_fields{"velocity", "von_mises", "plastic_strain", "temperature"};
+  double checkpoint_every = 10e-6;          // s of simulated time
+  double progress_every_s = 5;              // wall seconds between progress lines
+  nlohmann::json source;
+  std::string path;
+};
+
+Scene load_scene(const std::string& path);
+Scene scene_from_json(const nlohmann::json& j, const std::string& name, const std::string& base_dir);
+
+}  // namespace annsph::scene

@@ -1,0 +1,101 @@
+#include "neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace annsph::sph {
+
+void NeighbourList::build(const Particles& p) {
+  const std::size_t n = p.n;
+  const double rc = 2 * p.h + skin_, rc2 = rc * rc;
+  double lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    const auto [a, b] = std::minmax_element(p.x[d].begin(), p.x[d].end());
+    lo[d] = *a;
+    hi[d] = *b;
+  }
+  int nc[3];
+  for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / rc) + 1);
+  const long ncells = static_cast<long>(nc[0]) * nc[1] * nc[2];
+  if (ncells > 200'000'000) throw std::runtime_error("neighbour search: particles spread over an absurd volume");
+  auto cell_of = [&](std::size_t i, int c[3]) {
+    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((p.x[d][i] - lo[d]) / rc));
+  };
+  // counting sort of particles into cells (deterministic order)
+  std::vector<std::uint32_t> cell_start(ncells + 1, 0), cell_items(n);
+  std::vector<long> cell_index(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    cell_of(i, c);
+    cell_index[i] = (static_cast<long>(c[2]) * nc[1] + c[1]) * nc[0] + c[0];
+    ++cell_start[cell_index[i] + 1];
+  }
+  for (long c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
+  {
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_items[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  auto visit = [&](std::size_t i, auto&& emit) {
+    int c[3];
+    cell_of(i, c);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= nc[0] || cy >= nc[1] || cz >= nc[2]) continue;
+          const long cc = (static_cast<long>(cz) * nc[1] + cy) * nc[0] + cx;
+          for (std::uint32_t k = cell_start[cc]; k < cell_start[cc + 1]; ++k) {
+            const std::uint32_t j = cell_items[k];
+            if (j == i) continue;
+            const double dxv = p.x[0][i] - p.x[0][j], dyv = p.x[1][i] - p.x[1][j], dzv = p.x[2][i] - p.x[2][j];
+            if (dxv * dxv + dyv * dyv + dzv * dzv < rc2) emit(j);
+          }
+        }
+  };
+  offset_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t count = 0;
+    visit(i, [&](std::uint32_t) { ++count; });
+    offset_[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  index_.resize(offset_[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = offset_[i];
+    visit(i, [&](std::uint32_t j) { index_[k++] = j; });
+  }
+  x_at_build_ = p.x;
+  ++builds_;
+}
+
+bool NeighbourList::update(const Particles& p) {
+  if (x_at_build_[0].size() != p.n) {
+    build(p);
+    return true;
+  }
+  // Pair separations change only by relative motion: subtracting the mean displacement keeps
+  // the test rigorous (|d_ij| <= |d_i - c| + |d_j - c| for any c) and stops a rod flying at
+  // the impact velocity from rebuilding every few steps.
+  double c[3] = {0, 0, 0};
+  for (int d = 0; d < 3; ++d) {
+    double s = 0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (std::size_t i = 0; i < p.n; ++i) s += p.x[d][i] - x_at_build_[d][i];
+    c[d] = s / static_cast<double>(p.n);
+  }
+  const double lim2 = 0.25 * skin_ * skin_;
+  bool moved = false;
+#pragma omp parallel for reduction(|| : moved) schedule(static)
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double dx = p.x[0][i] - x_at_build_[0][i] - c[0], dy = p.x[1][i] - x_at_build_[1][i] - c[1],
+                 dz = p.x[2][i] - x_at_build_[2][i] - c[2];
+    if (dx * dx + dy * dy + dz * dz > lim2) moved = true;
+  }
+  if (moved) build(p);
+  return moved;
+}
+
+}  // namespace annsph::sph

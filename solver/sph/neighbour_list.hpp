@@ -1,0 +1,33 @@
+#pragma once
+// Full (both-direction) neighbour lists from a cell list, with a skin: the list holds every
+// pair closer than 2h + skin and stays valid until some particle has moved skin/2 since the
+// build. Full lists let every particle sum its own neighbours, so threads never write to the
+// same particle and results do not depend on the thread count.
+#include <cstdint>
+#include <vector>
+
+#include "particles.hpp"
+
+namespace annsph::sph {
+
+class NeighbourList {
+ public:
+  explicit NeighbourList(double skin) : skin_(skin) {}
+  void build(const Particles& p);
+  // Rebuilds if a particle moved more than skin/2 since the last build; returns true if it did.
+  bool update(const Particles& p);
+  std::uint32_t begin(std::size_t i) const { return offset_[i]; }
+  std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
+  std::uint32_t operator[](std::uint32_t k) const { return index_[k]; }
+  std::size_t pairs() const { return index_.size(); }
+  long builds() const { return builds_; }
+  double skin() const { return skin_; }
+
+ private:
+  double skin_;
+  std::vector<std::uint32_t> offset_, index_;
+  Vec3Field x_at_build_;
+  long builds_ = 0;
+};
+
+}  // namespace annsph::sph

@@ -1,0 +1,21 @@
+#include "particles.hpp"
+
+namespace annsph::sph {
+
+void Particles::resize(std::size_t count) {
+  n = count;
+  for (auto* f : {&x, &v})
+    for (auto& c : *f) c.assign(count, 0.0);
+  for (auto* f : {&rho, &E, &P, &T, &K, &c, &wdot_work}) f->assign(count, 0.0);
+  for (auto* t : {&u, &w, &S})
+    for (auto& c : *t) c.assign(count, 0.0);
+}
+
+void Rates::resize(std::size_t count) {
+  for (auto& c : dv) c.assign(count, 0.0);
+  drho.assign(count, 0.0);
+  dE.assign(count, 0.0);
+  for (auto& c : L) c.assign(count, 0.0);
+}
+
+}  // namespace annsph::sph

@@ -1,0 +1,37 @@
+#pragma once
+// Particle state, structure of arrays. Tensors are stored as 9 arrays (row-major component
+// ij at [3*i+j]) so that kernels stay plain loops over particles. Arrays a scene does not need
+// stay empty (no dislocation arrays for j2/elastic scenes; see material/).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace annsph::sph {
+
+using Field = std::vector<double>;
+using Vec3Field = std::array<Field, 3>;
+using Tensor = std::array<Field, 9>;
+
+struct Particles {
+  std::size_t n = 0;
+  double mass = 0;     // kg, identical for all particles (BCC lattice, rho0 h^3 / 2)
+  double h = 0;        // m, smoothing length = lattice period (MODEL.md 6)
+  Vec3Field x, v;      // m, m/s
+  Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, MODEL.md 1)
+  Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
+  Tensor u, w, S;      // total strain, plastic strain, stress deviator (Pa)
+  Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (MODEL.md 36)
+
+  void resize(std::size_t count);
+};
+
+// Rates from the SPH sums (MODEL.md 32, 33, 36, 37).
+struct Rates {
+  Vec3Field dv;   // m/s^2
+  Field drho;     // kg/m^3/s
+  Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)
+  Tensor L;       // velocity gradient, L_ij = d v_j / d x_i (MODEL.md notation)
+  void resize(std::size_t count);
+};
+
+}  // namespace annsph::sph

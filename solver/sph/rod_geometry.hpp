@@ -1,0 +1,25 @@
+#pragma once
+// The rod as SPH particles on a BCC lattice of period h (MODEL.md 6), and the measurement of
+// its length and impact-face diameter (MODEL.md 9).
+#include "particles.hpp"
+
+namespace annsph::sph {
+
+// Axis along z, impact face at z = 0 (the anvil plane), rod in z in (0, L), r < D/2. Lattice
+// planes at z = h/4 + k h/2 alternate between corner sites (i h, j h) and body-centre sites
+// ((i+1/2) h, (j+1/2) h), so each particle stands for h^3/2 of volume and the outer planes sit
+// half a plane spacing inside the surface.
+void place_rod(Particles& p, double length, double diameter, double h);
+
+// Measured as extent of the particle centres plus a fixed offset calibrated on the undeformed
+// rod, so the undeformed rod measures exactly L0 and D0:
+//   length   = (max z - min z) + (L0 - initial extent)
+//   diameter = 2 (max radius among particles within h/2 of the lowest plane) + (D0 - initial value)
+struct RodGauge {
+  double dz_offset = 0, dd_offset = 0;
+  static RodGauge calibrate(const Particles& p, double L0, double D0);
+  double length(const Particles& p) const;
+  double face_diameter(const Particles& p) const;
+};
+
+}  // namespace annsph::sph
