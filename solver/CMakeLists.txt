@@ -1,7 +1,7 @@
 # solver: SPH Taylor impact. sph/ (kernel, neighbours, sums, rod), material/ (EOS adapters,
 # elastic, j2, dislocation/), scene/ (JSON), run/ (step and shot), io/ (outputs).
 add_library(annsph_solver STATIC
-  sph/particles.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
+  sph/particles.cpp sph/kernel_normalisation.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
   material/material.cpp material/elastic.cpp material/j2.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp

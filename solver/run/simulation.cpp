@@ -9,6 +9,7 @@
 #include "../material/elastic.hpp"
 #include "../material/j2.hpp"
 #include "../material/tensor3.hpp"
+#include "../sph/kernel_normalisation.hpp"
 #include "../sph/rates.hpp"
 
 namespace annsph::run {
@@ -34,6 +35,7 @@ Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_f
   else material_ = std::make_unique<material::Elastic>(scene_.poisson);
 
   sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);
+  p_.kernel_scale = scene_.kernel_normalisation ? 1.0 / sph::bcc_gradient_normalisation() : 1.0;
   const material::InitialState init = eos_->zero_pressure_state(scene_.T0);  // P = 0 at T0
   p_.mass = init.rho * std::pow(scene_.spacing, 3) / 2;
   std::fill(p_.rho.begin(), p_.rho.end(), init.rho);
@@ -124,7 +126,7 @@ std::optional<Failure> Simulation::step() {
   dt_ = scene_.cfl * p_.h / cmax;  // (38)
 
   t0 = Clock::now();
-  sph::compute_rates(p_, nl_, material_->deviatoric(), rates_);
+  sph::compute_rates(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
   times_.sph += since(t0);
 
   t0 = Clock::now();

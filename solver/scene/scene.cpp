@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 Scene scene_from_json(const nlohmann::json& j, const std::string& name, const std::string& base_dir) {
   const JsonReader r(j, name);
   r.reject_unknown({"description", "rod", "particles", "impact_velocity_m_s", "initial_temperature_K", "material",
-                    "eos", "time", "orientation_seed", "neighbour_skin_fraction", "output"});
+                    "eos", "time", "orientation_seed", "neighbour_skin_fraction", "kernel_normalisation", "velocity_gradient", "output"});
   Scene s;
   const JsonReader rod = r.child("rod");
   rod.reject_unknown({"length_m", "diameter_m"});
@@ -85,6 +85,8 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   }
   s.orientation_seed = static_cast<std::uint64_t>(r.integer("orientation_seed", 0, 4000000000L, 1));
   s.skin_fraction = r.in_range("neighbour_skin_fraction", 0.0, 1.0, s.skin_fraction);
+  s.gradient_correction = r.one_of("velocity_gradient", {"corrected", "article"}, "corrected") == "corrected";
+  s.kernel_normalisation = r.one_of("kernel_normalisation", {"lattice", "none"}, "lattice") == "lattice";
   if (auto o = r.optional_child("output")) {
     o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "checkpoint_every_s",
                        "progress_every_s"});

@@ -28,6 +28,8 @@ struct Scene {
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
   double skin_fraction = 0.2;               // neighbour-list skin, fraction of h
+  bool gradient_correction = true;          // per-particle normalised velocity gradient (sph/rates.hpp)
+  bool kernel_normalisation = true;         // "lattice" (default) or "none" (the article's raw sums)
   std::uint64_t orientation_seed = 1;
   long max_steps = 100000000;
   // outputs

@@ -16,6 +16,7 @@ struct Particles {
   std::size_t n = 0;
   double mass = 0;     // kg, identical for all particles (BCC lattice, rho0 h^3 / 2)
   double h = 0;        // m, smoothing length = lattice period (MODEL.md 6)
+  double kernel_scale = 1;  // f is multiplied by this (sph/kernel_normalisation.hpp)
   Vec3Field x, v;      // m, m/s
   Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, MODEL.md 1)
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))

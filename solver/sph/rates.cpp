@@ -6,7 +6,7 @@
 
 namespace annsph::sph {
 
-void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, Rates& out) {
+void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, bool correct_gradient, Rates& out) {
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2;
   const std::size_t n = p.n;
 #pragma omp parallel for schedule(static)
@@ -17,14 +17,14 @@ void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric,
     double Si[9] = {0};
     if (deviatoric)
       for (int k = 0; k < 9; ++k) Si[k] = p.S[k][i];
-    double drho = 0, dE = 0, a[3] = {0, 0, 0}, L[9] = {0};
+    double drho = 0, dE = 0, a[3] = {0, 0, 0}, L[9] = {0}, Gm[9] = {0};
     for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = nl[k];
       const double dx = xi - p.x[0][j], dy = yi - p.x[1][j], dz = zi - p.x[2][j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= rmax2) continue;
       const double r = std::sqrt(r2);
-      const double f = kernel_f(r, h);
+      const double f = kernel_f(r, h) * p.kernel_scale;
       const double dvx = vxi - p.v[0][j], dvy = vyi - p.v[1][j], dvz = vzi - p.v[2][j];
       const double vx = dvx * dx + dvy * dy + dvz * dz;
       const double rj = p.rho[j];
@@ -48,7 +48,25 @@ void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric,
       const double wj = m / rj * f;
       const double d[3] = {dx, dy, dz}, dv[3] = {-dvx, -dvy, -dvz};
       for (int r_ = 0; r_ < 3; ++r_)
-        for (int c_ = 0; c_ < 3; ++c_) L[3 * r_ + c_] += wj * d[r_] * dv[c_];
+        for (int c_ = 0; c_ < 3; ++c_) L[3 * r_ + c_] += wj * d[r_] * dv[c_], Gm[3 * r_ + c_] += wj * d[r_] * d[c_];
+    }
+    if (correct_gradient) {
+      // L = -G^{-1} L_raw with G = sum_b V_b x_ab (x) x_ab f: exact for linear fields up to the
+      // free surface, where the raw sum (37) turns a rigid rotation into spurious strain
+      const double det = Gm[0] * (Gm[4] * Gm[8] - Gm[5] * Gm[7]) - Gm[1] * (Gm[3] * Gm[8] - Gm[5] * Gm[6]) +
+                         Gm[2] * (Gm[3] * Gm[7] - Gm[4] * Gm[6]);
+      if (std::fabs(det) > 1e-6) {  // G ~ -I inside; a particle with too few neighbours keeps (37)
+        const double inv[9] = {(Gm[4] * Gm[8] - Gm[5] * Gm[7]) / det, (Gm[2] * Gm[7] - Gm[1] * Gm[8]) / det,
+                               (Gm[1] * Gm[5] - Gm[2] * Gm[4]) / det, (Gm[5] * Gm[6] - Gm[3] * Gm[8]) / det,
+                               (Gm[0] * Gm[8] - Gm[2] * Gm[6]) / det, (Gm[2] * Gm[3] - Gm[0] * Gm[5]) / det,
+                               (Gm[3] * Gm[7] - Gm[4] * Gm[6]) / det, (Gm[1] * Gm[6] - Gm[0] * Gm[7]) / det,
+                               (Gm[0] * Gm[4] - Gm[1] * Gm[3]) / det};
+        double Lc[9];
+        for (int r_ = 0; r_ < 3; ++r_)
+          for (int c_ = 0; c_ < 3; ++c_)
+            Lc[3 * r_ + c_] = -(inv[3 * r_] * L[c_] + inv[3 * r_ + 1] * L[3 + c_] + inv[3 * r_ + 2] * L[6 + c_]);
+        for (int k = 0; k < 9; ++k) L[k] = Lc[k];
+      }
     }
     out.drho[i] = drho;
     out.dE[i] = dE;

@@ -1,7 +1,8 @@
 #pragma once
 // The SPH sums of MODEL.md section 6 in one pass over each particle's neighbours:
 // density rate (32), acceleration with Monaghan viscosity (33-35), energy rate (36, without
-// the plastic heating, which the material adds) and velocity gradient (37).
+// the plastic heating, which the material adds) and velocity gradient (37), optionally
+// corrected.
 #include "neighbour_list.hpp"
 #include "particles.hpp"
 
@@ -11,6 +12,8 @@ struct ViscosityCounters {
   double max_theta = 0;  // m/s, largest theta_ab of the step (diagnostic)
 };
 
-void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, Rates& out);
+// correct_gradient: normalise the velocity gradient per particle (Randles-Libersky), so that
+// linear velocity fields, rigid rotation included, give their exact gradient at the surface too.
+void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, bool correct_gradient, Rates& out);
 
 }  // namespace annsph::sph

@@ -15,7 +15,8 @@ void place_rod(Particles& p, double L, double D, double h) {
     for (int i = -ni; i <= ni; ++i)
       for (int j = -ni; j <= ni; ++j) {
         const double x = (i + off / h) * h, y = (j + off / h) * h;
-        if (x * x + y * y < R * R) xs.push_back(x), ys.push_back(y), zs.push_back(z);
+        // inclusive, as the article (63,125 particles for 8 x 40 mm at h = 0.4 mm)
+        if (x * x + y * y <= R * R * (1 + 1e-12)) xs.push_back(x), ys.push_back(y), zs.push_back(z);
       }
   }
   p.resize(xs.size());

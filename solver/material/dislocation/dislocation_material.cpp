@@ -43,12 +43,16 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
   long substeps = 0, unconverged = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : substeps, unconverged)
   for (std::size_t i = 0; i < p.n; ++i) {
+    MaterialPoint mp;
+    {
+      const double tr0 = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;
+      for (int k = 0; k < 9; ++k) mp.e0[k] = p.u[k][i] - (k % 4 == 0 ? tr0 : 0.0);
+    }
     advance_strain_and_rotate(p, L, dt, i);
     double Li[9], Q[9];
     for (int k = 0; k < 9; ++k) Li[k] = L[k][i], Q[k] = Q_[k][i];
     rotate_orientation(Li, dt, Q);
     for (int k = 0; k < 9; ++k) Q_[k][i] = Q[k];
-    MaterialPoint mp;
     mp.rho = p.rho[i];
     mp.T = p.T[i];
     mp.divv = Li[0] + Li[4] + Li[8];

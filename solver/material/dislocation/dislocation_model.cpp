@@ -22,11 +22,20 @@ PlasticResult advance_plasticity(const DislocationParams& prm, double dt, Materi
   const double ct = std::sqrt(p.G / p.rho);
   const double B = prm.B0 + prm.B1 * p.T;
   double t = 0;
+  double e_end[9];
+  for (int k = 0; k < 9; ++k) e_end[k] = p.e[k];
+  // total strain grows linearly over the step; each sub-step sees the strain at its end
+  auto strain_at = [&](double time, double* out) {
+    const double a = time / dt;
+    for (int k = 0; k < 9; ++k) out[k] = p.e0[k] + a * (e_end[k] - p.e0[k]);
+  };
   while (t < dt) {
     if (res.substeps >= prm.max_substeps) {
       res.converged = false;
       break;
     }
+    // the sub-step is chosen with the strain at its start, then applied with the strain at its end
+    strain_at(t, p.e);
     double S[9];
     stress_deviator(p, S);
     double rhoI_total = 0;
@@ -61,6 +70,9 @@ PlasticResult advance_plasticity(const DislocationParams& prm, double dt, Materi
       if (dI[d] != 0) h = std::min(h, f * std::max(p.rhoI[d], 1.0) / std::fabs(dI[d]));
     }
     h = std::max(h, 1e-6 * dt);
+    if (t + h > dt * (1 - 1e-12)) h = dt - t;
+    strain_at(t + h, p.e);
+    stress_deviator(p, S);
     res.work += ddot(S, wdot) * h;
     for (int k = 0; k < 9; ++k) p.w[k] += wdot[k] * h;
     for (int d = 0; d < kSlipSystems; ++d) {
@@ -70,6 +82,7 @@ PlasticResult advance_plasticity(const DislocationParams& prm, double dt, Materi
     t += h;
     ++res.substeps;
   }
+  for (int k = 0; k < 9; ++k) p.e[k] = e_end[k];
   return res;
 }
 

@@ -30,7 +30,8 @@ struct DislocationParams {  // Table 1 (MODEL.md 5), SI
 
 struct MaterialPoint {
   double rho = 0, T = 0, divv = 0, G = 0;   // kg/m^3, K, 1/s, Pa
-  double e[9] = {0};                        // deviatoric total strain dev(u), fixed over the step
+  double e0[9] = {0};                       // deviatoric total strain dev(u) at the start of the step
+  double e[9] = {0};                        // ... and at its end; sub-steps follow the straight path
   double w[9] = {0};                        // plastic strain, evolves
   double rhoD[kSlipSystems] = {0}, rhoI[kSlipSystems] = {0};
   double M[kSlipSystems][9] = {{0}};        // orientation tensors in the sample frame
@@ -45,7 +46,7 @@ struct PlasticResult {
 double burgers_vector(double rho, double atom_mass);  // (13)
 double shear_modulus(double K, double poisson);       // (8)
 
-// Stress deviator (7) for the point's current strains.
+// Stress deviator (7) for the point's strains at the end of the step.
 void stress_deviator(const MaterialPoint& p, double* S);
 
 PlasticResult advance_plasticity(const DislocationParams& prm, double dt, MaterialPoint& p);

@@ -1,0 +1,5 @@
+add_executable(test_solver test_kernel_and_sums.cpp test_materials.cpp test_dislocation.cpp test_simulation.cpp)
+target_link_libraries(test_solver PRIVATE annsph_solver annsph_test_support GTest::gtest_main)
+target_compile_definitions(test_solver PRIVATE SPH_TAYLOR_EXE="$<TARGET_FILE:sph-taylor>")
+add_dependencies(test_solver sph-taylor)
+gtest_discover_tests(test_solver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS solver)

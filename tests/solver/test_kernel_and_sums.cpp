@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sph/kernel.hpp"
+#include "sph/kernel_normalisation.hpp"
+#include "sph/neighbour_list.hpp"
+#include "sph/rates.hpp"
+#include "sph/rod_geometry.hpp"
+
+using namespace annsph::sph;
+
+TEST(Kernel, NormalisedAndGradientMatchesDerivative) {
+  const double h = 1.3e-3;
+  double integral = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const double r = 2 * h * (k + 0.5) / n;
+    integral += kernel_W(r, h) * 4 * kPi * r * r * (2 * h / n);
+  }
+  EXPECT_NEAR(integral, 1.0, 1e-8);  // (28) is normalised
+  for (double q : {0.1, 0.5, 0.99, 1.01, 1.5, 1.9}) {
+    const double r = q * h, dr = 1e-7 * h;
+    const double dWdr = (kernel_W(r + dr, h) - kernel_W(r - dr, h)) / (2 * dr);
+    EXPECT_NEAR(kernel_f(r, h) * r, dWdr, 1e-6 * std::fabs(dWdr));  // grad W = x f  =>  f r = dW/dr
+  }
+  EXPECT_EQ(kernel_W(2.01 * h, h), 0.0);
+  EXPECT_EQ(kernel_f(2.01 * h, h), 0.0);
+}
+
+namespace {
+// A BCC block as a fat short rod, uniform density, for testing the sums.
+Particles block(double h) {
+  Particles p;
+  place_rod(p, 12 * h, 16 * h, h);
+  p.mass = 8000 * h * h * h / 2;
+  p.kernel_scale = 1.0 / bcc_gradient_normalisation();
+  for (std::size_t i = 0; i < p.n; ++i) p.rho[i] = 8000, p.c[i] = 4000;
+  return p;
+}
+bool interior(const Particles& p, std::size_t i, double L, double R) {
+  const double r = std::hypot(p.x[0][i], p.x[1][i]);
+  return r < R - 2.2 * p.h && p.x[2][i] > 2.2 * p.h && p.x[2][i] < L - 2.2 * p.h;
+}
+}  // namespace
+
+TEST(SphSums, VelocityGradientOfALinearFieldIsExactInside) {
+  const double h = 1e-3;
+  Particles p = block(h);
+  const double A[3][3] = {{0.3, -1.2, 0.5}, {2.0, 0.1, -0.7}, {-0.4, 0.9, -0.2}};  // v_j = A_jk x_k
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int j = 0; j < 3; ++j) p.v[j][i] = A[j][0] * p.x[0][i] + A[j][1] * p.x[1][i] + A[j][2] * p.x[2][i];
+  NeighbourList nl(0.2 * h);
+  nl.build(p);
+  Rates r;
+  r.resize(p.n);
+  compute_rates(p, nl, false, false, r);
+  int checked = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    if (!interior(p, i, 12 * h, 8 * h)) continue;
+    ++checked;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) EXPECT_NEAR(r.L[3 * a + b][i], A[b][a], 1e-9) << "L_" << a << b;  // L_ab = dv_b/dx_a
+    EXPECT_NEAR(r.drho[i], -8000 * (A[0][0] + A[1][1] + A[2][2]), 1e-6 * 8000);  // (32) = -rho div v
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(SphSums, RawSumsOnTheArticlesLatticeOverestimateGradientsByThreePercent) {
+  const double k = bcc_gradient_normalisation();
+  std::printf("[ measured ] BCC (period h) gradient normalisation: %.6f\n", k);
+  EXPECT_NEAR(k, 1.0296, 5e-4);  // pins the finding reported against MODEL.md 6
+}
+
+TEST(SphSums, RigidRotationHasAntisymmetricGradientAndNoDensityChange) {
+  const double h = 1e-3;
+  Particles p = block(h);
+  const double w = 500;  // rad/s about x
+  for (std::size_t i = 0; i < p.n; ++i) p.v[1][i] = -w * p.x[2][i], p.v[2][i] = w * p.x[1][i];
+  NeighbourList nl(0.2 * h);
+  nl.build(p);
+  Rates r;
+  r.resize(p.n);
+  compute_rates(p, nl, false, false, r);
+  for (std::size_t i = 0; i < p.n; ++i) {
+    if (!interior(p, i, 12 * h, 8 * h)) continue;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) EXPECT_NEAR(r.L[3 * a + b][i] + r.L[3 * b + a][i], 0.0, 1e-9);
+    EXPECT_NEAR(r.drho[i], 0.0, 1e-6);
+  }
+}
+
+TEST(SphSums, CorrectedGradientIsExactUpToTheFreeSurface) {
+  const double h = 1e-3;
+  Particles p = block(h);
+  const double A[3][3] = {{0.3, -1.2, 0.5}, {2.0, 0.1, -0.7}, {-0.4, 0.9, -0.2}};
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int j = 0; j < 3; ++j) p.v[j][i] = A[j][0] * p.x[0][i] + A[j][1] * p.x[1][i] + A[j][2] * p.x[2][i];
+  NeighbourList nl(0.2 * h);
+  nl.build(p);
+  Rates raw, cor;
+  raw.resize(p.n);
+  cor.resize(p.n);
+  compute_rates(p, nl, false, false, raw);
+  compute_rates(p, nl, false, true, cor);
+  double worst_raw = 0, worst_cor = 0;
+  for (std::size_t i = 0; i < p.n; ++i)  // every particle, surface and edges included
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        worst_raw = std::max(worst_raw, std::fabs(raw.L[3 * a + b][i] - A[b][a]));
+        worst_cor = std::max(worst_cor, std::fabs(cor.L[3 * a + b][i] - A[b][a]));
+      }
+  EXPECT_LT(worst_cor, 1e-9);
+  EXPECT_GT(worst_raw, 0.3);  // the raw sum (37) is far off at the surface
+}
+
+TEST(SphSums, NeighbourListHoldsEveryPairWithinTheSupport) {
+  const double h = 1e-3;
+  Particles p = block(h);
+  NeighbourList nl(0.3 * h);
+  nl.build(p);
+  std::size_t brute = 0;
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (std::size_t j = 0; j < p.n; ++j) {
+      if (i == j) continue;
+      const double dx = p.x[0][i] - p.x[0][j], dy = p.x[1][i] - p.x[1][j], dz = p.x[2][i] - p.x[2][j];
+      brute += dx * dx + dy * dy + dz * dz < (2.3 * h) * (2.3 * h);
+    }
+  EXPECT_EQ(nl.pairs(), brute);
+  // a uniform translation does not trigger a rebuild; relative motion beyond skin/2 does
+  for (auto& x : p.x[0]) x += 10 * h;
+  EXPECT_FALSE(nl.update(p));
+  p.x[1][7] += 0.2 * h;
+  EXPECT_TRUE(nl.update(p));
+}
+
+TEST(RodGeometry, BccCountMassAndGauge) {
+  Particles p;
+  place_rod(p, 0.040, 0.008, 4e-4);
+  // each particle stands for h^3/2: count close to the rod volume over that (article: 63,125)
+  const double expect = kPi * 0.004 * 0.004 * 0.040 / (4e-4 * 4e-4 * 4e-4 / 2);
+  EXPECT_NEAR(static_cast<double>(p.n), expect, 0.01 * expect);
+  const RodGauge g = RodGauge::calibrate(p, 0.040, 0.008);
+  EXPECT_DOUBLE_EQ(g.length(p), 0.040);
+  EXPECT_DOUBLE_EQ(g.face_diameter(p), 0.008);
+  EXPECT_NEAR(g.dz_offset, 4e-4 / 2, 1e-12);  // half a plane spacing at each end
+}

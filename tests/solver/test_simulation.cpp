@@ -1,0 +1,174 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "annsph/common/error.hpp"
+#include "io/checkpoint.hpp"
+#include "material/dislocation/dislocation_model.hpp"
+#include "material/tensor3.hpp"
+#include "run/shot_runner.hpp"
+#include "run/simulation.hpp"
+#include "run_command.hpp"
+#include "scene/scene.hpp"
+#include "test_nets.hpp"
+
+using namespace annsph;
+using nlohmann::json;
+
+namespace {
+json small_scene(const std::string& material, double v, double h = 1e-3) {
+  return {{"rod", {{"length_m", 0.010}, {"diameter_m", 0.006}}},
+          {"particles", {{"spacing_m", h}}},
+          {"impact_velocity_m_s", v},
+          {"material", {{"model", material}}},
+          {"eos", {{"type", "linear"}, {"rho0_kg_m3", 8930}, {"K0_Pa", 140e9}, {"cv_J_kgK", 385}}},
+          {"time", {{"integrator", "symplectic"}, {"cfl", 0.05}, {"end_time_s", 20e-6}}},
+          {"output", {{"progress_every_s", 1e6}, {"checkpoint_every_s", 0}}}};
+}
+scene::Scene make(const json& j) { return scene::scene_from_json(j, "scene.json", "."); }
+std::string error_of(const json& j) {
+  try {
+    make(j);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+double total_energy(const run::Simulation& sim, double poisson) {
+  const auto& p = sim.particles();
+  const auto d = sim.diagnostics();
+  double el = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double S[9];
+    for (int k = 0; k < 9; ++k) S[k] = p.S[k][i];
+    el += p.mass / p.rho[i] * material::ddot(S, S) / (4 * material::shear_modulus(p.K[i], poisson));
+  }
+  return d.kinetic + d.internal + el;
+}
+}  // namespace
+
+TEST(Scene, ImpossibleValuesAreRefusedWithTheirPath) {
+  auto j = small_scene("elastic", 50);
+  j["rod"]["length_m"] = -1;
+  EXPECT_NE(error_of(j).find("/rod/length_m"), std::string::npos) << error_of(j);
+  j = small_scene("elastic", 50);
+  j["particles"]["spacing_m"] = 0.004;  // larger than the 3 mm radius
+  EXPECT_NE(error_of(j).find("/particles/spacing_m"), std::string::npos) << error_of(j);
+  j = small_scene("elastic", 50);
+  j["material"]["model"] = "rubber";
+  EXPECT_NE(error_of(j).find("/material/model"), std::string::npos) << error_of(j);
+  j = small_scene("elastic", 50);
+  j["time"]["cfl_number"] = 0.1;
+  EXPECT_NE(error_of(j).find("/time/cfl_number: unknown key"), std::string::npos) << error_of(j);
+  j = small_scene("elastic", 50);
+  j["eos"] = {{"type", "ann"}, {"file", "/nonexistent/Cu.EOS.ANNp"}};
+  EXPECT_NE(error_of(j).find("/eos/file"), std::string::npos) << error_of(j);
+}
+
+TEST(Simulation, FreeSpinningElasticBodyConservesMomentaAndEnergy) {
+  run::Simulation sim(make(small_scene("elastic", 0)));
+  auto& p = sim.particles();
+  const double w = 2000;  // rad/s about the rod axis, plus a drift away from the anvil
+  for (std::size_t i = 0; i < p.n; ++i) p.v[0][i] = -w * p.x[1][i], p.v[1][i] = w * p.x[0][i], p.v[2][i] = 1.0;
+  auto momenta = [&](double* P, double* Lz) {
+    P[0] = P[1] = P[2] = *Lz = 0;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      for (int d = 0; d < 3; ++d) P[d] += p.mass * p.v[d][i];
+      *Lz += p.mass * (p.x[0][i] * p.v[1][i] - p.x[1][i] * p.v[0][i]);
+    }
+  };
+  double P0[3], L0, P1[3], L1;
+  momenta(P0, &L0);
+  const double E0 = total_energy(sim, 0.34), KE0 = sim.diagnostics().kinetic;
+  for (int s = 0; s < 400; ++s) ASSERT_FALSE(sim.step().has_value());
+  momenta(P1, &L1);
+  const double pscale = p.mass * p.n * w * 0.003;
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(P1[d], P0[d], 1e-10 * pscale) << d;
+  EXPECT_NEAR(L1, L0, 1e-3 * std::fabs(L0));
+  const double E1 = total_energy(sim, 0.34);
+  std::printf("[ measured ] 400 steps: total energy change %.2e of the kinetic energy, L_z change %.2e\n",
+              (E1 - E0) / KE0, (L1 - L0) / L0);
+  EXPECT_NEAR(E1, E0, 1e-2 * KE0);
+}
+
+TEST(Simulation, NoParticleCrossesTheAnvilAndAFastShotDeforms) {
+  auto j = small_scene("j2", 200);
+  j["time"]["end_time_s"] = 10e-6;
+  run::Simulation sim(make(j));
+  double minz = 1e9;
+  while (sim.time() < 10e-6) {
+    ASSERT_FALSE(sim.step().has_value());
+    for (double z : sim.particles().x[2]) minz = std::min(minz, z);
+  }
+  EXPECT_GE(minz, 1e-3 / 4 - 1e-15);
+  EXPECT_LT(sim.gauge().length(sim.particles()), 0.0099);  // plastically shortened
+  EXPECT_GT(sim.gauge().face_diameter(sim.particles()), 0.0061);
+}
+
+TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
+  auto j = small_scene("elastic", 5);
+  j["time"]["end_time_s"] = 60e-6;
+  run::Simulation sim(make(j));
+  const auto dir = test::temp_dir("elastic_shot");
+  const auto out = run::run_shot(sim, dir.string(), false, true);
+  ASSERT_TRUE(out.ok);
+  EXPECT_EQ(out.end_reason, "rod left the anvil");
+  EXPECT_NEAR(out.summary["final_length_mm"].get<double>(), 10.0, 0.02);
+  EXPECT_NEAR(out.summary["final_diameter_mm"].get<double>(), 6.0, 0.02);
+  // rebounds upward with most of its speed
+  double vz = 0;
+  for (double v : sim.particles().v[2]) vz += v;
+  EXPECT_GT(vz / sim.particles().n, 2.0);
+}
+
+TEST(Simulation, BlowUpStopsNamingStepParticleAndQuantityAndKeepsTheCheckpoint) {
+  auto j = small_scene("elastic", 50);
+  j["output"]["checkpoint_every_s"] = 1e-7;
+  j["time"]["end_time_s"] = 5e-6;
+  const auto dir = test::temp_dir("blowup");
+  {
+    run::Simulation sim(make(j));
+    for (int s = 0; s < 30; ++s) ASSERT_FALSE(sim.step().has_value());
+    io::write_checkpoint((dir / "checkpoint.h5").string(), sim);
+    sim.particles().E[17] = std::nan("");
+    const auto f = sim.step();
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(f->particle, 17u);
+    EXPECT_EQ(f->step, 31);
+    EXPECT_NE(f->quantity.find("energy"), std::string::npos) << f->quantity;
+  }
+  // the checkpoint from before is intact and a restart continues from it
+  run::Simulation again(make(j));
+  io::read_checkpoint((dir / "checkpoint.h5").string(), again);
+  EXPECT_EQ(again.steps(), 30);
+  EXPECT_FALSE(again.step().has_value());
+}
+
+TEST(Simulation, RestartContinuesToTheSameState) {
+  auto j = small_scene("dislocation", 100);
+  j["time"]["end_time_s"] = 2e-6;
+  const auto dir = test::temp_dir("restart");
+  run::Simulation a(make(j));
+  for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
+  io::write_checkpoint((dir / "c.h5").string(), a);
+  for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
+  run::Simulation b(make(j));
+  io::read_checkpoint((dir / "c.h5").string(), b);
+  for (int s = 0; s < 40; ++s) ASSERT_FALSE(b.step().has_value());
+  for (std::size_t i = 0; i < a.particles().n; i += 17) {
+    EXPECT_EQ(a.particles().x[2][i], b.particles().x[2][i]);
+    EXPECT_EQ(a.particles().S[8][i], b.particles().S[8][i]);
+  }
+}
+
+TEST(SphTaylorCli, RefusesABadSceneBeforeRunning) {
+  const auto dir = test::temp_dir("cli");
+  auto j = small_scene("elastic", 50);
+  j["rod"]["diameter_m"] = "wide";
+  std::ofstream(dir / "bad.json") << j.dump();
+  const auto r = test::run(std::string(SPH_TAYLOR_EXE) + " --scene " + (dir / "bad.json").string() + " --out " +
+                           (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/rod/diameter_m: expected a number"), std::string::npos) << r.output;
+}
