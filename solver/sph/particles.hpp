@@ -26,8 +26,17 @@ struct Particles {
   void resize(std::size_t count);
 };
 
-// Rates from the SPH sums (MODEL.md 32, 33, 36, 37).
+// What a neighbour contributes to the SPH sums, packed per particle (128 bytes, two cache
+// lines) so the pair loop reads one contiguous record instead of 18 separate arrays.
+struct alignas(64) PairData {
+  double x, y, z, vx, vy, vz, rho, P, c;
+  double s[6];  // S_xx S_yy S_zz S_xy S_xz S_yz
+  double inv_rho;
+};
+
+// Rates from the SPH sums (MODEL.md 32, 33, 36, 37), and the sums' scratch space.
 struct Rates {
+  std::vector<PairData> pair_data;
   Vec3Field dv;   // m/s^2
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)

@@ -1,51 +1,63 @@
 #include "rates.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "kernel.hpp"
 
 namespace annsph::sph {
 
+
 void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, bool correct_gradient, Rates& out) {
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2;
   const std::size_t n = p.n;
+  std::vector<PairData>& pd = out.pair_data;  // reused across steps; no allocation per step
+  pd.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double xi = p.x[0][i], yi = p.x[1][i], zi = p.x[2][i];
-    const double vxi = p.v[0][i], vyi = p.v[1][i], vzi = p.v[2][i];
-    const double ri = p.rho[i], Pi = p.P[i], ci = p.c[i];
-    double Si[9] = {0};
-    if (deviatoric)
-      for (int k = 0; k < 9; ++k) Si[k] = p.S[k][i];
+    PairData& d = pd[i];
+    d.x = p.x[0][i], d.y = p.x[1][i], d.z = p.x[2][i];
+    d.vx = p.v[0][i], d.vy = p.v[1][i], d.vz = p.v[2][i];
+    d.rho = p.rho[i], d.P = p.P[i], d.c = p.c[i], d.inv_rho = 1.0 / p.rho[i];
+    if (deviatoric) {
+      d.s[0] = p.S[0][i], d.s[1] = p.S[4][i], d.s[2] = p.S[8][i];
+      d.s[3] = p.S[1][i], d.s[4] = p.S[2][i], d.s[5] = p.S[5][i];
+    } else {
+      for (double& v : d.s) v = 0;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const PairData& a_ = pd[i];
+    const double ri = a_.rho, Pi = a_.P, ci = a_.c;
     double drho = 0, dE = 0, a[3] = {0, 0, 0}, L[9] = {0}, Gm[9] = {0};
     for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::uint32_t j = nl[k];
-      const double dx = xi - p.x[0][j], dy = yi - p.x[1][j], dz = zi - p.x[2][j];
+      const PairData& b_ = pd[nl[k]];
+      const double dx = a_.x - b_.x, dy = a_.y - b_.y, dz = a_.z - b_.z;
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= rmax2) continue;
-      const double r = std::sqrt(r2);
-      const double f = kernel_f(r, h) * p.kernel_scale;
-      const double dvx = vxi - p.v[0][j], dvy = vyi - p.v[1][j], dvz = vzi - p.v[2][j];
+      const double f = kernel_f(std::sqrt(r2), h) * p.kernel_scale;
+      const double dvx = a_.vx - b_.vx, dvy = a_.vy - b_.vy, dvz = a_.vz - b_.vz;
       const double vx = dvx * dx + dvy * dy + dvz * dz;
-      const double rj = p.rho[j];
+      const double rj = b_.rho;
       drho += m * vx * f;  // (32)
       double Theta = 0;
       if (vx < 0) {  // (35): approaching pairs only
         const double theta = -h * vx / (r2 + 0.01 * h2);
-        Theta = theta * (ci + p.c[j] + 4 * theta) / (ri + rj);  // (34)
+        Theta = theta * (ci + b_.c + 4 * theta) / (ri + rj);  // (34)
       }
-      const double inv = 1.0 / (ri * rj);
-      const double iso = -(Pi + p.P[j]) * inv - Theta;  // -P I part of (sigma_a + sigma_b)/(rho rho) - Theta I
-      double s[3] = {iso * dx, iso * dy, iso * dz};
-      if (deviatoric) {
-        const double d[3] = {dx, dy, dz};
-        for (int r_ = 0; r_ < 3; ++r_)
-          for (int c_ = 0; c_ < 3; ++c_) s[r_] += (Si[3 * r_ + c_] + p.S[3 * r_ + c_][j]) * inv * d[c_];
-      }
-      a[0] += m * s[0] * f, a[1] += m * s[1] * f, a[2] += m * s[2] * f;  // (33)
-      dE += 0.5 * m * ((Pi + p.P[j]) * inv + Theta) * vx * f;          // (36), reversible + viscous part
+      const double inv = a_.inv_rho * b_.inv_rho;
+      const double iso = -(Pi + b_.P) * inv - Theta;  // -P I part of (sigma_a + sigma_b)/(rho rho) - Theta I
+      // deviator part of (sigma_a + sigma_b) x_ab / (rho_a rho_b)
+      const double sxx = (a_.s[0] + b_.s[0]) * inv, syy = (a_.s[1] + b_.s[1]) * inv, szz = (a_.s[2] + b_.s[2]) * inv;
+      const double sxy = (a_.s[3] + b_.s[3]) * inv, sxz = (a_.s[4] + b_.s[4]) * inv, syz = (a_.s[5] + b_.s[5]) * inv;
+      const double mf = m * f;
+      a[0] += mf * (iso * dx + sxx * dx + sxy * dy + sxz * dz);  // (33)
+      a[1] += mf * (iso * dy + sxy * dx + syy * dy + syz * dz);
+      a[2] += mf * (iso * dz + sxz * dx + syz * dy + szz * dz);
+      dE += 0.5 * mf * ((Pi + b_.P) * inv + Theta) * vx;  // (36), reversible + viscous part
       // (37): L_kl += (m_b / rho_b) x_ab,k (v_b - v_a)_l f
-      const double wj = m / rj * f;
+      const double wj = m * b_.inv_rho * f;
       const double d[3] = {dx, dy, dz}, dv[3] = {-dvx, -dvy, -dvz};
       for (int r_ = 0; r_ < 3; ++r_)
         for (int c_ = 0; c_ < 3; ++c_) L[3 * r_ + c_] += wj * d[r_] * dv[c_], Gm[3 * r_ + c_] += wj * d[r_] * d[c_];
