@@ -20,18 +20,32 @@ MPIRUN ?= mpirun --allow-run-as-root -np $(NPROC)
 MD_CONFIG    := $(ROOT)/md/presets/$(PRESET).json
 TRAIN_CONFIG := $(ROOT)/trainer/presets/$(PRESET).json
 
+SOLVER_TEMPLATE ?= $(ROOT)/solver/scenes/taylor_92.6_coarse.json
+TABLE := $(ROOT)/pipelines/data/taylor_copper_table_a1.csv
+# particle spacing of the shots per preset (quick: CI-sized; default: the shipped coarse scene)
+SPACING_quick   := 1.0e-3
+SPACING_default := 8.0e-4
+SPACING_paper   := 4.0e-4
+SPACING ?= $(SPACING_$(PRESET))
+SHOT_THREADS ?= 1
+
 DATA  := $(RUN)/md/isotherms.h5
 EOS   := $(RUN)/eos/Cu.EOS.ANNp
 CHECK := $(RUN)/eos-check/validation.csv
 
-.PHONY: all md train eos-check report clean-report clean-all
+SHOT_NAMES := $(shell $(PYTHON) -c "import csv;print(' '.join('v'+r['velocity_m_s'] for r in csv.DictReader(l for l in open('$(TABLE)') if not l.startswith('#'))))")
+SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
+SHOTS := $(RUN)/shots/results.csv
+
+.PHONY: all md train eos-check shots report clean-report clean-all
 .DELETE_ON_ERROR:
 
-all: eos-check report
+all: eos-check shots report
 
 md: $(DATA)
 train: $(EOS)
 eos-check: $(CHECK)
+shots: $(SHOTS)
 
 $(DATA): $(MD_CONFIG) $(BIN)/md-isotherms
 	@mkdir -p $(@D)
@@ -52,7 +66,24 @@ $(CHECK): $(EOS) $(DATA) $(BIN)/eos-query $(ROOT)/pipelines/scripts/eos_check.py
 	@$(PYTHON) $(ROOT)/pipelines/scripts/eos_check.py --data $(DATA) --eos $(EOS) --query $(BIN)/eos-query --out $(@D) \
 	  2>&1 | tee $(@D)/eos-check.log; test $${PIPESTATUS[0]} -eq 0 || { echo "== eos-check FAILED: see $(@D)/eos-check.log"; exit 1; }
 
-report: $(CHECK)
+$(RUN)/shots/scenes/.stamp: $(EOS) $(TABLE) $(SOLVER_TEMPLATE) $(ROOT)/pipelines/scripts/make_scenes.py
+	@mkdir -p $(@D)
+	@$(PYTHON) $(ROOT)/pipelines/scripts/make_scenes.py --table $(TABLE) --template $(SOLVER_TEMPLATE) --eos $(EOS) \
+	  --out $(@D) --spacing $(SPACING) > /dev/null
+	@touch $@
+
+# One shot per Table A1 row; independent, so `make -j` runs them side by side.
+$(RUN)/shots/%/summary.json: $(RUN)/shots/scenes/.stamp $(BIN)/sph-taylor
+	@mkdir -p $(@D)
+	@echo "== shot $*: log $(@D)/run.log"
+	@OMP_NUM_THREADS=$(SHOT_THREADS) $(BIN)/sph-taylor --scene $(RUN)/shots/scenes/$*.json --out $(@D) > $(@D)/run.log 2>&1 \
+	  || { echo "== shot $* FAILED: sph-taylor --scene $(RUN)/shots/scenes/$*.json --out $(@D); see $(@D)/run.log"; tail -5 $(@D)/run.log; exit 1; }
+	@tail -1 $(@D)/run.log
+
+$(SHOTS): $(SHOT_SUMMARIES) $(ROOT)/pipelines/scripts/collect_shots.py
+	@$(PYTHON) $(ROOT)/pipelines/scripts/collect_shots.py --table $(TABLE) --shots $(RUN)/shots --out $@
+
+report: $(CHECK) $(SHOTS)
 	@mkdir -p $(RUN)/report
 	@$(PYTHON) $(ROOT)/pipelines/scripts/report.py --run $(RUN) --preset $(PRESET) --out $(RUN)/report
 	@echo "== report: $(RUN)/report/index.md"

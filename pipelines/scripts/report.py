@@ -77,6 +77,48 @@ def main():
         ax.set_xlabel("wall time (s)"); ax.set_ylabel("error (% of range)"); ax.legend(fontsize=7)
         fig.tight_layout(); fig.savefig(os.path.join(a.out, "learning_curve.png"), dpi=120); plt.close(fig)
         md.append("## Training error against wall time\n\n![learning curve](learning_curve.png)\n")
+    shots = os.path.join(a.run, "shots", "results.csv")
+    if os.path.exists(shots):
+        import csv
+        rows = list(csv.DictReader(l for l in open(shots) if not l.startswith("#")))
+        md.append("## Taylor shots against Table A1\n")
+        md.append("| v (m/s) | L0 | Lf exp | Lf article | Lf annsph | err | Df exp | Df article | Df annsph | err | wall (s) |")
+        md.append("|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in rows:
+            md.append("| %s | %s | %.2f | %s | %.2f | %+.1f%% | %.2f | %s | %.2f | %+.1f%% | %s |" % (
+                r["velocity_m_s"], r["L0_mm"], float(r["Lf_exp_mm"]), r["Lf_article_mm"], float(r["Lf_annsph_mm"]),
+                100 * float(r["err_L"]), float(r["Df_exp_mm"]), r["Df_article_mm"], float(r["Df_annsph_mm"]),
+                100 * float(r["err_D"]), r["wall_s"]))
+        for k, name in (("err_L", "length"), ("err_D", "diameter")):
+            e = [abs(float(r[k])) for r in rows]
+            ea = [abs(float(r[k + "_article"])) for r in rows]
+            md.append("\n%s: mean |error| %.2f%%, max %.2f%% (article's model: %.2f%%, %.2f%%)" % (
+                name, 100 * np.mean(e), 100 * np.max(e), 100 * np.mean(ea), 100 * np.max(ea)))
+        md.append("")
+        v = [float(r["velocity_m_s"]) for r in rows]
+        fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
+        for ax, q in zip(axs, ("Lf", "Df")):
+            ax.plot(v, [float(r[q + "_exp_mm"]) for r in rows], "ko", label="experiment")
+            ax.plot(v, [float(r[q + "_article_mm"]) for r in rows], "bs", mfc="none", label="article model")
+            ax.plot(v, [float(r[q + "_annsph_mm"]) for r in rows], "r^", label="annsph")
+            ax.set_xlabel("impact velocity (m/s)"); ax.set_ylabel("final %s (mm)" % ("length" if q == "Lf" else "diameter"))
+        axs[0].legend(fontsize=8); fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "shots.png"), dpi=120); plt.close(fig)
+        md.append("![final length and diameter](shots.png)\n")
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for r in rows:
+            snap = os.path.join(a.run, "shots", "v" + r["velocity_m_s"], "snapshots", "final.xyz")
+            if not os.path.exists(snap):
+                continue
+            d = np.loadtxt(snap, skiprows=2, usecols=(1, 2, 3))
+            rad, z = np.hypot(d[:, 0], d[:, 1]) * 1e3, d[:, 2] * 1e3
+            bins = np.arange(0, z.max() + 0.5, 0.5)
+            idx = np.digitize(z, bins)
+            prof = [(bins[i - 1], rad[idx == i].max()) for i in range(1, len(bins)) if np.any(idx == i)]
+            ax.plot([p[1] for p in prof], [p[0] for p in prof], label=r["velocity_m_s"])
+        ax.set_xlabel("radius of outermost particle (mm)"); ax.set_ylabel("height (mm)"); ax.legend(fontsize=6, title="m/s")
+        fig.tight_layout(); fig.savefig(os.path.join(a.out, "profiles.png"), dpi=120); plt.close(fig)
+        md.append("![rod profiles](profiles.png)\n")
     with open(os.path.join(a.out, "index.md"), "w") as o:
         o.write("\n".join(md) + "\n")
     return 0

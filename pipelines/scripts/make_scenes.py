@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""Writes one sph-taylor scene per shot of Table A1 (pipelines/data/taylor_copper_table_a1.csv)
+from a template scene, setting the impact velocity and the experiment's initial length and
+diameter. Prints the scene names, one per line (for Make)."""
+import argparse, csv, json, os, sys
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--table", required=True)
+    ap.add_argument("--template", required=True)
+    ap.add_argument("--eos", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--spacing", type=float, help="override particle spacing (m)")
+    ap.add_argument("--set", action="append", default=[], help="extra KEY=JSON, e.g. material.dislocation.A_I=4")
+    a = ap.parse_args()
+    tmpl = json.load(open(a.template))
+    rows = [r for r in csv.DictReader(l for l in open(a.table) if not l.startswith("#"))]
+    os.makedirs(a.out, exist_ok=True)
+    for r in rows:
+        s = json.loads(json.dumps(tmpl))
+        s["description"] = "Table A1 shot at %s m/s" % r["velocity_m_s"]
+        s["impact_velocity_m_s"] = float(r["velocity_m_s"])
+        s["rod"] = {"length_m": float(r["L0_exp_mm"]) / 1e3, "diameter_m": float(r["D0_exp_mm"]) / 1e3}
+        s["eos"] = {"type": "ann", "file": os.path.abspath(a.eos), "policy": s.get("eos", {}).get("policy", "clamp")}
+        if a.spacing:
+            s.setdefault("particles", {})["spacing_m"] = a.spacing
+        for kv in a.set:
+            k, v = kv.split("=", 1)
+            node = s
+            keys = k.split(".")
+            for key in keys[:-1]:
+                node = node.setdefault(key, {})
+            node[keys[-1]] = json.loads(v)
+        s.setdefault("output", {})["progress_every_s"] = 60
+        name = "v%s" % r["velocity_m_s"]
+        json.dump(s, open(os.path.join(a.out, name + ".json"), "w"), indent=2)
+        print(name)
+    return 0
+
+if __name__ == "__main__":
+    sys.exit(main())

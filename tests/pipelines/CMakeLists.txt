@@ -1,0 +1,12 @@
+# The whole chain on the quick preset, as CI's end-to-end test (a few minutes on 2 cores).
+find_program(MAKE_EXE make REQUIRED)
+add_test(NAME pipeline_quick_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env MPIRUN=mpirun\ --allow-run-as-root\ -np\ 2
+          ${MAKE_EXE} -j2 -C ${CMAKE_SOURCE_DIR}/pipelines PRESET=quick RUN=${CMAKE_BINARY_DIR}/pipeline-quick
+          BIN=${CMAKE_BINARY_DIR}/bin all)
+set_tests_properties(pipeline_quick_end_to_end PROPERTIES TIMEOUT 1800 LABELS pipelines RUN_SERIAL TRUE)
+add_test(NAME pipeline_quick_report_is_complete
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${CMAKE_BINARY_DIR}/pipeline-quick)
+set_tests_properties(pipeline_quick_report_is_complete PROPERTIES DEPENDS pipeline_quick_end_to_end LABELS pipelines
+                     FIXTURES_REQUIRED pipeline_quick)
+set_tests_properties(pipeline_quick_end_to_end PROPERTIES FIXTURES_SETUP pipeline_quick)

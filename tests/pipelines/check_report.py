@@ -1,0 +1,31 @@
+#!/usr/bin/python3
+"""Asserts that the quick pipeline produced a complete report with physically sane shots."""
+import csv, json, os, sys
+
+run = sys.argv[1]
+fail = []
+for f in ("report/index.md", "report/parity_training.png", "report/shots.png", "report/profiles.png",
+          "eos/Cu.EOS.ANNp", "eos/Cu.EOS.ANNp.json", "eos-check/summary.json", "shots/results.csv"):
+    if not os.path.exists(os.path.join(run, f)):
+        fail.append("missing " + f)
+if not fail:
+    rows = list(csv.DictReader(l for l in open(os.path.join(run, "shots/results.csv")) if not l.startswith("#")))
+    if len(rows) != 9:
+        fail.append("expected 9 shots, found %d" % len(rows))
+    for r in rows:
+        L0, Lf, Df = float(r["L0_mm"]), float(r["Lf_annsph_mm"]), float(r["Df_annsph_mm"])
+        # shortened, widened, and within 15 % of the experiment even at CI resolution
+        if not (Lf < L0 and Df > 8.0):
+            fail.append("shot %s: not deformed (Lf %.2f, Df %.2f)" % (r["velocity_m_s"], Lf, Df))
+        if abs(float(r["err_L"])) > 0.15 or abs(float(r["err_D"])) > 0.15:
+            fail.append("shot %s: off the experiment by more than 15 %%" % r["velocity_m_s"])
+    s = json.load(open(os.path.join(run, "eos-check/summary.json")))
+    if s["validation"]["P"]["mean"] > 0.02:
+        fail.append("EOS validation mean error in P above 2 %")
+    md = open(os.path.join(run, "report/index.md")).read()
+    for h in ("## ANN EOS errors", "## Taylor shots against Table A1", "## MD isotherms"):
+        if h not in md:
+            fail.append("report lacks section " + h)
+print("\n".join(fail) if fail else "report complete")
+print("%d passed, %d failed" % (0 if fail else 1, 1 if fail else 0))
+sys.exit(1 if fail else 0)
