@@ -11,3 +11,8 @@ target_link_libraries(annsph_solver PUBLIC annsph_eos OpenMP::OpenMP_CXX)
 
 add_executable(sph-taylor tools/sph_taylor.cpp)
 target_link_libraries(sph-taylor PRIVATE annsph_solver CLI11::CLI11)
+
+if(ANNSPH_BUILD_BENCH)
+  add_executable(sph-bench bench/sph_bench.cpp)
+  target_link_libraries(sph-bench PRIVATE annsph_solver)
+endif()
