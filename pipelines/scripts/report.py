@@ -25,6 +25,21 @@ def main():
     md.append("# annsph report (preset `%s`)\n" % a.preset)
     md.append("Generated %s UTC from commit `%s` on %s (%d cores).\n" % (
         datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), git_commit(root), platform.node(), os.cpu_count()))
+    import re
+    times = []
+    for stage, log, pat in (("md", "md/md.log", r"wrote .*\(([0-9.]+) s\)"), ("train", "eos/train.log", r"in ([0-9.]+) s")):
+        p = os.path.join(a.run, log)
+        if os.path.exists(p):
+            m = re.findall(pat, open(p).read())
+            if m:
+                times.append("%s %.0f s" % (stage, float(m[-1])))
+    shots_csv = os.path.join(a.run, "shots", "results.csv")
+    if os.path.exists(shots_csv):
+        import csv
+        w = [float(r["wall_s"]) for r in csv.DictReader(l for l in open(shots_csv) if not l.startswith("#"))]
+        times.append("shots %.0f s summed over %d runs" % (sum(w), len(w)))
+    if times:
+        md.append("Stage run times: " + ", ".join(times) + ".\n")
     data = os.path.join(a.run, "md", "isotherms.h5")
     if os.path.exists(data):
         f = h5py.File(data, "r")
@@ -112,11 +127,11 @@ def main():
                 continue
             d = np.loadtxt(snap, skiprows=2, usecols=(1, 2, 3))
             rad, z = np.hypot(d[:, 0], d[:, 1]) * 1e3, d[:, 2] * 1e3
-            bins = np.arange(0, z.max() + 0.5, 0.5)
+            bins = np.arange(0, z.max() + 1.0, 1.0)  # 1 mm: at least two lattice planes per bin
             idx = np.digitize(z, bins)
             prof = [(bins[i - 1], rad[idx == i].max()) for i in range(1, len(bins)) if np.any(idx == i)]
             ax.plot([p[1] for p in prof], [p[0] for p in prof], label=r["velocity_m_s"])
-        ax.set_xlabel("radius of outermost particle (mm)"); ax.set_ylabel("height (mm)"); ax.legend(fontsize=6, title="m/s")
+        ax.set_xlabel("radius of the outermost particle centre (mm)"); ax.set_ylabel("height (mm)"); ax.legend(fontsize=6, title="m/s")
         fig.tight_layout(); fig.savefig(os.path.join(a.out, "profiles.png"), dpi=120); plt.close(fig)
         md.append("![rod profiles](profiles.png)\n")
     with open(os.path.join(a.out, "index.md"), "w") as o:
