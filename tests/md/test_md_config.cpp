@@ -49,3 +49,15 @@ TEST(MdConfig, ErrorsNameTheJsonPath) {
   j["alloy"] = {{"fractions", {{"Zn", 0.1}}}};
   EXPECT_NE(error_of(j).find("/alloy/fractions/Zn"), std::string::npos) << error_of(j);
 }
+
+TEST(MdConfig, ShippedPresetsAreValid) {
+  for (const char* name : {"quick", "default", "paper", "alcu_example"}) {
+    const auto c = md::load_md_config(std::string(MD_PRESETS_DIR) + "/" + name + ".json");
+    EXPECT_FALSE(c.temperatures_K.empty()) << name;
+  }
+  const auto d = md::load_md_config(std::string(MD_PRESETS_DIR) + "/default.json");
+  EXPECT_GE(d.repeat * d.repeat * d.repeat * 4, 2000);  // at least 2000 atoms
+  const auto a = md::load_md_config(std::string(MD_PRESETS_DIR) + "/alcu_example.json");
+  EXPECT_EQ(a.pair_style, "adp");
+  EXPECT_NEAR(md::mean_atom_mass_kg(a), (0.95 * 63.546 + 0.05 * 26.9815) * 1.66053906660e-27, 1e-32);
+}

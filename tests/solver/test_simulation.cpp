@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <fstream>
 
@@ -159,6 +161,24 @@ TEST(Simulation, RestartContinuesToTheSameState) {
   for (std::size_t i = 0; i < a.particles().n; i += 17) {
     EXPECT_EQ(a.particles().x[2][i], b.particles().x[2][i]);
     EXPECT_EQ(a.particles().S[8][i], b.particles().S[8][i]);
+  }
+}
+
+TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
+  auto j = small_scene("dislocation", 150);
+  auto run_with = [&](int threads) {
+    omp_set_num_threads(threads);
+    run::Simulation sim(make(j));
+    for (int s = 0; s < 60; ++s) EXPECT_FALSE(sim.step().has_value());
+    return sim.particles();
+  };
+  const int maxt = omp_get_max_threads();
+  const auto a = run_with(1), b = run_with(std::max(2, maxt));
+  omp_set_num_threads(maxt);
+  for (std::size_t i = 0; i < a.n; ++i) {  // full neighbour lists: every sum in the same order
+    ASSERT_EQ(a.x[2][i], b.x[2][i]);
+    ASSERT_EQ(a.S[8][i], b.S[8][i]);
+    ASSERT_EQ(a.E[i], b.E[i]);
   }
 }
 
