@@ -1,6 +1,9 @@
 #include "isotherm_run.hpp"
 
 #include <chrono>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
 #include <cmath>
 #include <sstream>
 
@@ -101,42 +104,68 @@ Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, d
   l.command("fix def all deform 1 x erate " + num(erate_ps) + " y erate " + num(erate_ps) + " z erate " +
             num(erate_ps) + " remap x");
   l.commands("variable p equal press\nvariable e equal etotal\nvariable t equal temp\nvariable v equal vol");
+  // Block averages go to a file LAMMPS flushes after every block; the runs are chunks of many
+  // blocks, because each `run` call costs a setup (measured: 50-step chunks are 7.5 % slower than
+  // one long run; 1000-step chunks cost well under 1 %). The stop criteria are applied block by block.
+  const std::string blocks_file = log + ".blocks";
   l.command("fix blk all ave/time " + std::to_string(c.sample_every_steps) + " " +
             std::to_string(c.block_steps / c.sample_every_steps) + " " + std::to_string(c.block_steps) +
-            " v_p v_e v_t v_v");
+            " v_p v_e v_t v_v file " + blocks_file + " format \" %.17g\"");
+  const long per_chunk = std::max<long>(1, 1000 / c.block_steps);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  std::ifstream blocks;
   double Pmin = 0;
   int last_report = -1;
-  for (long k = 1; k <= nblocks; ++k) {
-    l.command("run " + std::to_string(c.block_steps) + " start 0 stop " + std::to_string(nblocks * c.block_steps) +
-              (k == 1 ? " post no" : " pre no post no"));  // setup once, then skip it
-    const double P = l.fix_vector("blk", 0) * kBar, e = l.fix_vector("blk", 1), Tb = l.fix_vector("blk", 2),
-                 V = l.fix_vector("blk", 3) * 1e-30;
-    // block-mean strain: the midpoint of the block
-    cv.strain.push_back(erate_ps * (k - 0.5) * c.block_steps * dt / kPs);
-    cv.rho.push_back(m_total / V);
-    cv.E.push_back((e * kEv / cv.natoms - ref.E0_J_per_atom) / mean_atom_mass_kg(c));
-    cv.P.push_back(P);
-    cv.T.push_back(Tb);
-    cv.atom_steps += cv.natoms * c.block_steps;
-    double frac = static_cast<double>(k) / nblocks;
-    bool done = false;
-    if (b == Branch::Compression) {
-      frac = std::max(frac, P / c.max_pressure_Pa);
-      done = P >= c.max_pressure_Pa;
-    } else {
-      Pmin = std::min(Pmin, P);
-      // tension released by at least a quarter: a void has nucleated
-      done = Pmin < -1e9 && P > 0.75 * Pmin;
+  bool done = false;
+  for (long k0 = 0; k0 < nblocks && !done; k0 += per_chunk) {
+    const long nk = std::min(per_chunk, nblocks - k0);
+    l.command("run " + std::to_string(nk * c.block_steps) + " start 0 stop " + std::to_string(nblocks * c.block_steps) +
+              (k0 == 0 ? " post no" : " pre no post no"));  // setup once, then skip it
+    // rank 0 of the group reads this chunk's blocks and shares them, so all ranks stop together
+    std::vector<double> vals(4 * nk, 0.0);
+    if (rank == 0) {
+      if (!blocks.is_open()) blocks.open(blocks_file);
+      long got = 0;
+      for (std::string line; got < nk && std::getline(blocks, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ls(line);
+        double step;
+        ls >> step >> vals[4 * got] >> vals[4 * got + 1] >> vals[4 * got + 2] >> vals[4 * got + 3];
+        ++got;
+      }
+      if (got != nk) throw std::runtime_error("LAMMPS block file " + blocks_file + " is short: " + std::to_string(got) +
+                                              " of " + std::to_string(nk) + " blocks");
     }
-    const int pct = static_cast<int>(std::min(1.0, frac) * 10);
-    if (progress && (pct != last_report || done)) {
-      last_report = pct;
-      std::ostringstream st;
-      st.precision(3);
-      st << "P = " << P / 1e9 << " GPa, strain " << cv.strain.back();
-      progress(std::min(1.0, frac), st.str());
+    MPI_Bcast(vals.data(), static_cast<int>(vals.size()), MPI_DOUBLE, 0, comm);
+    for (long j = 0; j < nk && !done; ++j) {
+      const long k = k0 + j + 1;
+      const double P = vals[4 * j] * kBar, e = vals[4 * j + 1], Tb = vals[4 * j + 2], V = vals[4 * j + 3] * 1e-30;
+      // block-mean strain: the midpoint of the block
+      cv.strain.push_back(erate_ps * (k - 0.5) * c.block_steps * dt / kPs);
+      cv.rho.push_back(m_total / V);
+      cv.E.push_back((e * kEv / cv.natoms - ref.E0_J_per_atom) / mean_atom_mass_kg(c));
+      cv.P.push_back(P);
+      cv.T.push_back(Tb);
+      cv.atom_steps += cv.natoms * c.block_steps;
+      double frac = static_cast<double>(k) / nblocks;
+      if (b == Branch::Compression) {
+        frac = std::max(frac, P / c.max_pressure_Pa);
+        done = P >= c.max_pressure_Pa;
+      } else {
+        Pmin = std::min(Pmin, P);
+        // tension released by at least a quarter: a void has nucleated
+        done = Pmin < -1e9 && P > 0.75 * Pmin;
+      }
+      const int pct = static_cast<int>(std::min(1.0, frac) * 10);
+      if (progress && (pct != last_report || done)) {
+        last_report = pct;
+        std::ostringstream st;
+        st.precision(3);
+        st << "P = " << P / 1e9 << " GPa, strain " << cv.strain.back();
+        progress(std::min(1.0, frac), st.str());
+      }
     }
-    if (done) break;
   }
   cv.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return cv;
