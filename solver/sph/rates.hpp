@@ -8,10 +8,6 @@
 
 namespace annsph::sph {
 
-struct ViscosityCounters {
-  double max_theta = 0;  // m/s, largest theta_ab of the step (diagnostic)
-};
-
 // correct_gradient: normalise the velocity gradient per particle (Randles-Libersky), so that
 // linear velocity fields, rigid rotation included, give their exact gradient at the surface too.
 void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, bool correct_gradient, Rates& out);
