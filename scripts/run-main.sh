@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DANNSPH_BUILD_TESTS=ON -DANNSPH_NATIVE=ON
 cmake --build build -j"$(nproc)"
-make -C pipelines PRESET="${PRESET:-default}" all
+make -j"$(nproc)" -C pipelines PRESET="${PRESET:-default}" all
