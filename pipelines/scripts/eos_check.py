@@ -43,6 +43,17 @@ def main():
             w.writerow(list(rows))
             for i in range(len(rho)):
                 w.writerow([f"{rows[k][i]:.10g}" for k in rows])
+    # a 64 x 64 grid over the training box (from the sidecar when present), for maps of P, T, K
+    box = json.load(open(a.eos + ".json"))["training_ranges"] if os.path.exists(a.eos + ".json") else None
+    if box:
+        pts = os.path.join(a.out, "grid_points.csv")
+        with open(pts, "w") as o:
+            o.write("rho_kg_m3,E_J_kg\n")
+            for r in np.linspace(box["rho"][0], box["rho"][1], 64):
+                for e in np.linspace(box["E"][0], box["E"][1], 64):
+                    o.write(f"{r:.17g},{e:.17g}\n")
+        subprocess.run([a.query, "--eos", a.eos, "--in", pts, "--out", os.path.join(a.out, "grid.csv"), "--policy", "warn"],
+                       check=True)
     with open(os.path.join(a.out, "summary.json"), "w") as o:
         json.dump(summary, o, indent=2)
     for name in ("training", "validation"):
