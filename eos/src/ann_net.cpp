@@ -141,14 +141,9 @@ void AnnNet::set_parameters(const Eigen::VectorXd& p) {
 }
 
 void AnnNet::rebuild_packed() {
-  packed_w_.clear();
   packed_rows_.clear();
   max_width_ = *std::max_element(sizes_.begin(), sizes_.end());
   for (const auto& w : weights_) {
-    std::vector<double> cm(static_cast<size_t>(w.size()));
-    for (int m = 0; m < w.cols(); ++m)
-      for (int k = 0; k < w.rows(); ++k) cm[static_cast<size_t>(m) * w.rows() + k] = w(k, m);
-    packed_w_.push_back(std::move(cm));
     std::vector<double> rm(static_cast<size_t>(w.size()));
     for (int k = 0; k < w.rows(); ++k)
       for (int m = 0; m < w.cols(); ++m) rm[static_cast<size_t>(k) * w.cols() + m] = w(k, m);
@@ -178,7 +173,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* ja
   const int nlayers = static_cast<int>(weights_.size());
   for (int j = 0; j < nlayers; ++j) {
     const int nin = sizes_[j], nout = sizes_[j + 1];
-    const double* w = packed_w_[j].data();
+    const double* w = weights_[j].data();  // Eigen's column-major storage is the layout the kernel wants
     const double* b = biases_[j].data();
     switch (nout) {  // width-specialised kernels, inlined into each target clone
       case 3: layer_scalar<3>(nout, nin, w, b, cur, nxt, nt, tcur, tnxt, W); break;

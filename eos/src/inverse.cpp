@@ -32,25 +32,22 @@ double bracketed_newton(const std::function<std::pair<double, double>(double)>& 
 }
 
 // Inverse searches stay inside the training box by construction, so the caller's policy
-// never fires here.
-EosState eval_quiet(const AnnEos& eos, double rho, double E, EosDerivatives* d) {
-  return eos.evaluate(rho, E, d);
-}
+// never fires in them.
 
 std::optional<InverseResult> try_E_given_rho_T(const AnnEos& eos, double rho, double T) {
   const Range Eb = eos.E_box();
   EosDerivatives d;
-  const double ta = eval_quiet(eos, rho, Eb.min, nullptr).T - T;
-  const double tb = eval_quiet(eos, rho, Eb.max, nullptr).T - T;
+  const double ta = eos.evaluate(rho, Eb.min, nullptr).T - T;
+  const double tb = eos.evaluate(rho, Eb.max, nullptr).T - T;
   if ((ta < 0) == (tb < 0)) return std::nullopt;
   InverseResult r;
   r.rho = rho;
   const auto f = [&](double E) {
-    const EosState s = eval_quiet(eos, rho, E, &d);
+    const EosState s = eos.evaluate(rho, E, &d);
     return std::pair{s.T - T, d.dT_dE};
   };
   r.E = bracketed_newton(f, Eb.min, ta, Eb.max, 1e-13 * Eb.span(), 1e-11 * std::fabs(T) + 1e-12, r.iterations);
-  r.state = eval_quiet(eos, rho, r.E, nullptr);
+  r.state = eos.evaluate(rho, r.E, nullptr);
   return r;
 }
 

@@ -71,7 +71,15 @@ Diagnostics Simulation::diagnostics() const {
   return d;
 }
 
-bool Simulation::rod_at_rest() const { return diagnostics().kinetic < scene_.stop_kinetic_fraction * ke0_; }
+double Simulation::kinetic_energy() const {
+  double k = 0;
+  for (std::size_t i = 0; i < p_.n; ++i)
+    k += p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
+  return 0.5 * p_.mass * k;
+}
+
+// checked every step: only the kinetic energy, not the full diagnostics
+bool Simulation::rod_at_rest() const { return kinetic_energy() < scene_.stop_kinetic_fraction * ke0_; }
 
 bool Simulation::rod_left_anvil() const {
   const double zmin = *std::min_element(p_.x[2].begin(), p_.x[2].end());

@@ -47,6 +47,7 @@ class Simulation {
   double initial_kinetic() const { return ke0_; }
   void set_initial_kinetic(double k) { ke0_ = k; }
   Diagnostics diagnostics() const;
+  double kinetic_energy() const;  // J
   const PhaseTimes& phase_times() const { return times_; }
   long eos_out_of_range() const { return eos_outside_; }
   long plastic_substeps() const { return substeps_; }

@@ -60,9 +60,6 @@ class AnnNet {
   std::vector<Eigen::MatrixXd> weights_;
   std::vector<Eigen::VectorXd> biases_;
   std::vector<Range> in_range_, out_range_;
-  // Column-major copies, one contiguous block per layer, so the inner loop runs over output
-  // neurons with unit stride (vectorises for any width).
-  std::vector<std::vector<double>> packed_w_;
   std::vector<std::vector<double>> packed_rows_;  // row-major copies for the batched kernel
   int max_width_ = 0;
 };
