@@ -35,6 +35,7 @@ void write_checkpoint(const std::string& path, run::Simulation& sim) {
     for (const auto& n : fields(sim)) f.write("/" + n.name, *n.f, n.units);
     f.set_attr("/", "time_s", sim.time());
     f.set_attr("/", "step", static_cast<double>(sim.steps()));
+    f.set_attr("/", "last_dt_s", sim.last_dt());
     f.set_attr("/", "initial_kinetic_J", sim.initial_kinetic());
     f.set_attr("/", "gauge_dz_m", sim.gauge().dz_offset);
     f.set_attr("/", "gauge_dd_m", sim.gauge().dd_offset);
@@ -55,6 +56,7 @@ void read_checkpoint(const std::string& path, run::Simulation& sim) {
     *n.f = std::move(v);
   }
   sim.set_time(f.attr_double("/", "time_s"), static_cast<long>(f.attr_double("/", "step")));
+  if (f.has_attr("/", "last_dt_s")) sim.set_last_dt(f.attr_double("/", "last_dt_s"));
   sim.set_initial_kinetic(f.attr_double("/", "initial_kinetic_J"));
   sim.set_gauge({f.attr_double("/", "gauge_dz_m"), f.attr_double("/", "gauge_dd_m")});
   sim.refresh();

@@ -133,38 +133,9 @@ std::optional<Failure> Simulation::step() {
   for (std::size_t i = 0; i < p_.n; ++i) cmax = std::max(cmax, p_.c[i]);
   dt_ = scene_.cfl * p_.h / cmax;  // (38)
 
-  t0 = Clock::now();
-  sph::compute_rates(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
-  times_.sph += since(t0);
-
-  t0 = Clock::now();
-  const material::StepStats ms = material_->update(p_, rates_.L, dt_);
+  const material::StepStats ms = scene_.integrator == "leapfrog" ? leapfrog_step() : euler_step();
   substeps_ += ms.substeps;
-  times_.material += since(t0);
-
-  t0 = Clock::now();
-  const bool euler = scene_.integrator == "euler";
-  const double zw = z_wall_;
-  double face_rate = 0;
-#pragma omp parallel for schedule(static) reduction(max : face_rate)
-  for (std::size_t i = 0; i < p_.n; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      const double v_old = p_.v[d][i];
-      p_.v[d][i] += rates_.dv[d][i] * dt_;
-      p_.x[d][i] += (euler ? v_old : p_.v[d][i]) * dt_;  // explicit Euler (article) or symplectic
-    }
-    p_.rho[i] += rates_.drho[i] * dt_;                             // (32)
-    p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt_;             // (36)
-    if (p_.x[2][i] < zw) {  // rigid, impenetrable, frictionless anvil
-      p_.x[2][i] = zw;
-      if (p_.v[2][i] < 0) p_.v[2][i] = 0;
-    }
-    if (p_.x[2][i] < zw + 0.5 * p_.h) {  // radial strain rate at the impact face, d v_r / d r ~ (L_xx + L_yy)/2
-      face_rate = std::max(face_rate, 0.5 * (rates_.L[0][i] + rates_.L[4][i]));
-    }
-  }
-  peak_face_rate_ = std::max(peak_face_rate_, face_rate);
-  times_.integrate += since(t0);
+  dt_prev_ = dt_;
   t_ += dt_;
   ++steps_;
   if (ms.unconverged) {
@@ -172,6 +143,97 @@ std::optional<Failure> Simulation::step() {
                    std::to_string(ms.unconverged) + " particles hit the sub-step cap (max_substeps)"};
   }
   return check_state();
+}
+
+
+// The article's explicit Euler, or the symplectic Euler (positions with the new velocity). Both
+// advance stress and density with the velocity of the start of the step, which is why neither is
+// stable much beyond CFL 0.2 (the stress-velocity pair is integrated by explicit Euler).
+material::StepStats Simulation::euler_step() {
+  auto t0 = Clock::now();
+  sph::compute_rates(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
+  times_.sph += since(t0);
+
+  t0 = Clock::now();
+  const material::StepStats ms = material_->update(p_, rates_.L, dt_);
+  times_.material += since(t0);
+
+  t0 = Clock::now();
+  const bool euler = scene_.integrator == "euler";
+  const double zw = z_wall_, dt = dt_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      const double v_old = p_.v[d][i];
+      p_.v[d][i] += rates_.dv[d][i] * dt;
+      p_.x[d][i] += (euler ? v_old : p_.v[d][i]) * dt;  // explicit Euler (article) or symplectic
+    }
+    p_.rho[i] += rates_.drho[i] * dt;                    // (32)
+    p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt;    // (36)
+    if (p_.x[2][i] < zw) {  // rigid, impenetrable, frictionless anvil
+      p_.x[2][i] = zw;
+      if (p_.v[2][i] < 0) p_.v[2][i] = 0;
+    }
+  }
+  record_face_rate();
+  times_.integrate += since(t0);
+  return ms;
+}
+
+// Central difference (leapfrog): p.v holds the velocity of the half step. Kick with the forces of
+// the current state, then evaluate (32), (36), (37) with that new velocity on the mid-step
+// geometry and advance density, energy and stress with them, then drift. The stress-velocity
+// pair is then integrated like a symplectic oscillator: stable up to CFL ~ 0.5 for the bulk
+// wave, at the price of a second pass over the neighbours.
+material::StepStats Simulation::leapfrog_step() {
+  auto t0 = Clock::now();
+  sph::compute_forces(p_, nl_, material_->deviatoric(), rates_);
+  times_.sph += since(t0);
+
+  t0 = Clock::now();
+  // v_{n+1/2} = v_{n-1/2} + a_n (dt_{n-1} + dt_n)/2; the first step starts from v_0 (half kick)
+  const double dt = dt_, kick = steps_ == 0 ? 0.5 * dt : 0.5 * (dt_prev_ + dt), zw = z_wall_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    for (int d = 0; d < 3; ++d) p_.v[d][i] += rates_.dv[d][i] * kick;
+    // the anvil as a kinematic constraint on the step's velocity: a particle that would cross it
+    // lands on it, and the kinematic pass sees the motion that really happens
+    const double z_next = p_.x[2][i] + p_.v[2][i] * dt;
+    if (z_next < zw) p_.v[2][i] = std::min(0.0, (zw - p_.x[2][i]) / dt);
+  }
+  times_.integrate += since(t0);
+
+  t0 = Clock::now();
+  sph::compute_kinematics(p_, nl_, scene_.gradient_correction, 0.5 * dt, rates_);
+  times_.sph += since(t0);
+
+  t0 = Clock::now();
+  const material::StepStats ms = material_->update(p_, rates_.L, dt);
+  times_.material += since(t0);
+
+  t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    for (int d = 0; d < 3; ++d) p_.x[d][i] += p_.v[d][i] * dt;
+    p_.rho[i] += rates_.drho[i] * dt;                  // (32)
+    p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt;  // (36)
+    if (p_.x[2][i] < zw) p_.x[2][i] = zw;              // round-off only: the kick put it on the anvil
+  }
+  record_face_rate();
+  times_.integrate += since(t0);
+  return ms;
+}
+
+void Simulation::record_face_rate() {
+  const double zw = z_wall_;
+  double face_rate = 0;
+#pragma omp parallel for schedule(static) reduction(max : face_rate)
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    if (p_.x[2][i] < zw + 0.5 * p_.h) {  // radial strain rate at the impact face, d v_r / d r ~ (L_xx + L_yy)/2
+      face_rate = std::max(face_rate, 0.5 * (rates_.L[0][i] + rates_.L[4][i]));
+    }
+  }
+  peak_face_rate_ = std::max(peak_face_rate_, face_rate);
 }
 
 }  // namespace annsph::run

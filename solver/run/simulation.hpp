@@ -44,6 +44,8 @@ class Simulation {
   long steps() const { return steps_; }
   double last_dt() const { return dt_; }
   void set_time(double t, long steps) { t_ = t, steps_ = steps; }
+  // the leapfrog kick spans the previous and the current step: a restart needs the previous one
+  void set_last_dt(double dt) { dt_prev_ = dt_ = dt; }
   double initial_kinetic() const { return ke0_; }
   void set_initial_kinetic(double k) { ke0_ = k; }
   Diagnostics diagnostics() const;
@@ -59,6 +61,9 @@ class Simulation {
 
  private:
   std::optional<Failure> check_state() const;
+  material::StepStats euler_step();
+  material::StepStats leapfrog_step();
+  void record_face_rate();
   scene::Scene scene_;
   sph::Particles p_;
   sph::Rates rates_;
@@ -67,7 +72,7 @@ class Simulation {
   std::unique_ptr<material::SolverEos> eos_;
   eos::RangePolicy policy_;
   sph::RodGauge gauge_;
-  double t_ = 0, dt_ = 0, ke0_ = 0, peak_face_rate_ = 0;
+  double t_ = 0, dt_ = 0, dt_prev_ = 0, ke0_ = 0, peak_face_rate_ = 0;
   long steps_ = 0, eos_outside_ = 0, substeps_ = 0;
   double z_wall_ = 0;
   PhaseTimes times_;

@@ -77,7 +77,7 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   }
   if (auto t = r.optional_child("time")) {
     t->reject_unknown({"integrator", "cfl", "end_time_s", "stop_kinetic_fraction", "max_steps"});
-    s.integrator = t->one_of("integrator", {"euler", "symplectic"}, s.integrator);
+    s.integrator = t->one_of("integrator", {"euler", "symplectic", "leapfrog"}, s.integrator);
     s.cfl = t->in_range("cfl", 1e-4, 1.0, s.cfl);
     s.end_time = t->positive("end_time_s", s.end_time);
     s.stop_kinetic_fraction = t->in_range("stop_kinetic_fraction", 0.0, 1.0, s.stop_kinetic_fraction);

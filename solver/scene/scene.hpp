@@ -23,7 +23,7 @@ struct Scene {
   std::string eos_file;                     // for ann (resolved relative to the scene file)
   std::string eos_policy = "warn";          // error | warn | clamp, outside the EOS training box
   double linear_rho0 = 8930, linear_K0 = 140e9, linear_cv = 385;
-  std::string integrator = "euler";         // euler (the article's) | symplectic
+  std::string integrator = "euler";         // euler (the article's) | symplectic | leapfrog (run/simulation.cpp)
   double cfl = 0.01;                        // dt = cfl min h / c (MODEL.md 38)
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)

@@ -148,24 +148,79 @@ TEST(Simulation, BlowUpStopsNamingStepParticleAndQuantityAndKeepsTheCheckpoint) 
 }
 
 TEST(Simulation, RestartContinuesToTheSameState) {
-  auto j = small_scene("dislocation", 100);
-  j["time"]["end_time_s"] = 2e-6;
-  const auto dir = test::temp_dir("restart");
-  run::Simulation a(make(j));
-  for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
-  io::write_checkpoint((dir / "c.h5").string(), a);
-  for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
-  run::Simulation b(make(j));
-  io::read_checkpoint((dir / "c.h5").string(), b);
-  for (int s = 0; s < 40; ++s) ASSERT_FALSE(b.step().has_value());
-  for (std::size_t i = 0; i < a.particles().n; i += 17) {
-    EXPECT_EQ(a.particles().x[2][i], b.particles().x[2][i]);
-    EXPECT_EQ(a.particles().S[8][i], b.particles().S[8][i]);
+  for (const char* integrator : {"symplectic", "leapfrog"}) {
+    SCOPED_TRACE(integrator);
+    auto j = small_scene("dislocation", 100);
+    j["time"]["end_time_s"] = 2e-6;
+    j["time"]["integrator"] = integrator;
+    const auto dir = test::temp_dir("restart");
+    run::Simulation a(make(j));
+    for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
+    io::write_checkpoint((dir / "c.h5").string(), a);
+    for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
+    run::Simulation b(make(j));
+    io::read_checkpoint((dir / "c.h5").string(), b);
+    for (int s = 0; s < 40; ++s) ASSERT_FALSE(b.step().has_value());
+    for (std::size_t i = 0; i < a.particles().n; i += 17) {
+      EXPECT_EQ(a.particles().x[2][i], b.particles().x[2][i]);
+      EXPECT_EQ(a.particles().S[8][i], b.particles().S[8][i]);
+    }
   }
 }
 
+// A free elastic rod ringing in its axial stretch mode, far from the anvil: nothing dissipates but
+// the viscosity of approaching pairs, so the total energy may only fall. At CFL 0.3 the leapfrog
+// step keeps it; the Euler steps advance the stress with the old velocity and pump energy in.
+TEST(Simulation, LeapfrogKeepsAFreeElasticVibrationBoundedAtCfl03) {
+  auto energy_growth = [&](const char* integrator) {
+    auto j = small_scene("elastic", 0);
+    j["time"]["integrator"] = integrator;
+    j["time"]["cfl"] = 0.3;
+    run::Simulation sim(make(j));
+    auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.n; ++i) p.v[2][i] = 20.0 * (p.x[2][i] - 0.005) / 0.005 + 30.0;
+    const double E0 = total_energy(sim, 0.34), KE0 = sim.diagnostics().kinetic;
+    double worst = 0;
+    for (int s = 0; s < 1500; ++s) {
+      if (sim.step().has_value()) return 1e300;
+      worst = std::max(worst, (total_energy(sim, 0.34) - E0) / KE0);
+    }
+    return worst;
+  };
+  const double leap = energy_growth("leapfrog"), sympl = energy_growth("symplectic");
+  std::printf("[ measured ] CFL 0.3, 1500 steps: largest energy gain / KE0: leapfrog %.2e, symplectic %.2e\n", leap,
+              sympl);
+  // the staggered velocity makes the measured kinetic energy oscillate by O((omega dt)^2)
+  EXPECT_LT(leap, 0.05);
+  EXPECT_GT(sympl, 0.2);
+}
+
+// The leapfrog step converges in the step size: a plastic j2 shot at CFL 0.05 and at 0.3 ends at
+// the same length and face diameter.
+TEST(Simulation, LeapfrogShotDoesNotDependOnTheStepSize) {
+  auto final_shape = [&](double cfl) {
+    auto j = small_scene("j2", 150);
+    j["time"]["integrator"] = "leapfrog";
+    j["time"]["cfl"] = cfl;
+    j["time"]["end_time_s"] = 15e-6;
+    run::Simulation sim(make(j));
+    while (sim.time() < 15e-6) EXPECT_FALSE(sim.step().has_value());
+    return std::pair{sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles())};
+  };
+  const auto [L1, D1] = final_shape(0.05);
+  const auto [L2, D2] = final_shape(0.3);
+  std::printf("[ measured ] CFL 0.05 -> 0.3: length %.4f -> %.4f mm, face diameter %.4f -> %.4f mm\n", L1 * 1e3,
+              L2 * 1e3, D1 * 1e3, D2 * 1e3);
+  EXPECT_LT(L1, 0.0098);  // it did deform
+  EXPECT_NEAR(L2, L1, 2e-3 * L1);
+  EXPECT_NEAR(D2, D1, 5e-3 * D1);
+}
+
 TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
+  for (const char* integrator : {"symplectic", "leapfrog"}) {
+  SCOPED_TRACE(integrator);
   auto j = small_scene("dislocation", 150);
+  j["time"]["integrator"] = integrator;
   auto run_with = [&](int threads) {
     omp_set_num_threads(threads);
     run::Simulation sim(make(j));
@@ -179,6 +234,7 @@ TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
     ASSERT_EQ(a.x[2][i], b.x[2][i]);
     ASSERT_EQ(a.S[8][i], b.S[8][i]);
     ASSERT_EQ(a.E[i], b.E[i]);
+  }
   }
 }
 
