@@ -6,6 +6,10 @@ add_library(annsph_solver STATIC
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
   scene/scene.cpp run/simulation.cpp run/shot_runner.cpp io/snapshot_xyz.cpp io/checkpoint.cpp)
+# The pair sums vectorise only if GCC may reorder their additions and drop errno from sqrt; the
+# order is still fixed at compile time, so results stay deterministic and thread-independent.
+set_source_files_properties(sph/rates.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(annsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(annsph_solver PUBLIC annsph_eos OpenMP::OpenMP_CXX)
 

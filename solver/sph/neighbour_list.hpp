@@ -19,6 +19,7 @@ class NeighbourList {
   std::uint32_t begin(std::size_t i) const { return offset_[i]; }
   std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
   std::uint32_t operator[](std::uint32_t k) const { return index_[k]; }
+  const std::uint32_t* data() const { return index_.data(); }
   std::size_t pairs() const { return index_.size(); }
   long builds() const { return builds_; }
   double skin() const { return skin_; }

@@ -46,57 +46,69 @@ void correct(const double Gm[9], double L[9]) {
 }
 
 // One pass over every particle's neighbours; Force and Kin select which sums it forms, so the
-// fused and the split calls share one copy of the pair arithmetic.
+// fused and the split calls share one copy of the pair arithmetic. The inner loop is written
+// without branches (pairs beyond 2h get f = 0) and with scalar accumulators so that it
+// vectorises (gathers over the neighbour records); the summation order per particle is fixed by
+// its neighbour list, so the result does not depend on the thread count.
 template <bool Force, bool Kin>
 void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradient, Rates& out) {
-  const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2;
-  const std::vector<PairData>& pd = out.pair_data;
+  const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h;
+  const double fs = 3.0 / (4.0 * kPi * h2 * h2 * h) * p.kernel_scale;  // (31) prefactor
+  const PairData* pd = out.pair_data.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p.n; ++i) {
     const PairData& a_ = pd[i];
-    const double ri = a_.rho, Pi = a_.P, ci = a_.c;
-    double drho = 0, dE = 0, a[3] = {0, 0, 0}, L[9] = {0}, Gm[9] = {0};
-    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const PairData& b_ = pd[nl[k]];
-      const double dx = a_.x - b_.x, dy = a_.y - b_.y, dz = a_.z - b_.z;
+    const double xi = a_.x, yi = a_.y, zi = a_.z, vxi = a_.vx, vyi = a_.vy, vzi = a_.vz;
+    const double ri = a_.rho, Pi = a_.P, ci = a_.c, inv_ri = a_.inv_rho;
+    const double s0 = a_.s[0], s1 = a_.s[1], s2 = a_.s[2], s3 = a_.s[3], s4 = a_.s[4], s5 = a_.s[5];
+    double drho = 0, dE = 0, ax = 0, ay = 0, az = 0;
+    double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
+    double G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
+    const std::uint32_t kb = nl.begin(i), ke = nl.end(i);
+    const std::uint32_t* idx = nl.data();
+    for (std::uint32_t k = kb; k < ke; ++k) {
+      const PairData& b_ = pd[idx[k]];
+      const double dx = xi - b_.x, dy = yi - b_.y, dz = zi - b_.z;
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= rmax2) continue;
-      const double f = kernel_f(std::sqrt(r2), h) * p.kernel_scale;
-      const double dvx = a_.vx - b_.vx, dvy = a_.vy - b_.vy, dvz = a_.vz - b_.vz;
+      const double q = std::sqrt(r2) * inv_h;
+      const double w2 = 2 - q;
+      // (31), branch-free: zero beyond 2h
+      const double f = r2 >= rmax2 ? 0.0 : (q <= 1 ? fs * (3 * q - 4) : -fs * w2 * w2 / q);
+      const double dvx = vxi - b_.vx, dvy = vyi - b_.vy, dvz = vzi - b_.vz;
       const double vx = dvx * dx + dvy * dy + dvz * dz;
       const double rj = b_.rho;
-      double Theta = 0;
-      if (vx < 0) {  // (35): approaching pairs only
-        const double theta = -h * vx / (r2 + 0.01 * h2);
-        Theta = theta * (ci + b_.c + 4 * theta) / (ri + rj);  // (34)
-      }
-      const double inv = a_.inv_rho * b_.inv_rho;
+      // (34), (35): approaching pairs only
+      const double theta = vx < 0 ? -h * vx / (r2 + 0.01 * h2) : 0.0;
+      const double Theta = theta * (ci + b_.c + 4 * theta) / (ri + rj);
+      const double inv = inv_ri * b_.inv_rho;
       const double mf = m * f;
       if constexpr (Force) {
         const double iso = -(Pi + b_.P) * inv - Theta;  // -P I part of (sigma_a + sigma_b)/(rho rho) - Theta I
         // deviator part of (sigma_a + sigma_b) x_ab / (rho_a rho_b)
-        const double sxx = (a_.s[0] + b_.s[0]) * inv, syy = (a_.s[1] + b_.s[1]) * inv,
-                     szz = (a_.s[2] + b_.s[2]) * inv;
-        const double sxy = (a_.s[3] + b_.s[3]) * inv, sxz = (a_.s[4] + b_.s[4]) * inv,
-                     syz = (a_.s[5] + b_.s[5]) * inv;
-        a[0] += mf * (iso * dx + sxx * dx + sxy * dy + sxz * dz);  // (33)
-        a[1] += mf * (iso * dy + sxy * dx + syy * dy + syz * dz);
-        a[2] += mf * (iso * dz + sxz * dx + syz * dy + szz * dz);
+        const double sxx = (s0 + b_.s[0]) * inv, syy = (s1 + b_.s[1]) * inv, szz = (s2 + b_.s[2]) * inv;
+        const double sxy = (s3 + b_.s[3]) * inv, sxz = (s4 + b_.s[4]) * inv, syz = (s5 + b_.s[5]) * inv;
+        ax += mf * (iso * dx + sxx * dx + sxy * dy + sxz * dz);  // (33)
+        ay += mf * (iso * dy + sxy * dx + syy * dy + syz * dz);
+        az += mf * (iso * dz + sxz * dx + syz * dy + szz * dz);
       }
       if constexpr (Kin) {
-        drho += m * vx * f;                                     // (32)
-        dE += 0.5 * mf * ((Pi + b_.P) * inv + Theta) * vx;      // (36), reversible + viscous part
+        drho += m * vx * f;                                  // (32)
+        dE += 0.5 * mf * ((Pi + b_.P) * inv + Theta) * vx;   // (36), reversible + viscous part
         // (37): L_kl += (m_b / rho_b) x_ab,k (v_b - v_a)_l f
         const double wj = m * b_.inv_rho * f;
-        const double d[3] = {dx, dy, dz}, dv[3] = {-dvx, -dvy, -dvz};
-        for (int r_ = 0; r_ < 3; ++r_)
-          for (int c_ = 0; c_ < 3; ++c_) L[3 * r_ + c_] += wj * d[r_] * dv[c_], Gm[3 * r_ + c_] += wj * d[r_] * d[c_];
+        const double wx = wj * dx, wy = wj * dy, wz = wj * dz;
+        L0 -= wx * dvx, L1 -= wx * dvy, L2 -= wx * dvz;
+        L3 -= wy * dvx, L4 -= wy * dvy, L5 -= wy * dvz;
+        L6 -= wz * dvx, L7 -= wz * dvy, L8 -= wz * dvz;
+        G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
       }
     }
     if constexpr (Force) {
-      for (int d = 0; d < 3; ++d) out.dv[d][i] = a[d];
+      out.dv[0][i] = ax, out.dv[1][i] = ay, out.dv[2][i] = az;
     }
     if constexpr (Kin) {
+      double L[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
+      const double Gm[9] = {G0, G1, G2, G1, G4, G5, G2, G5, G8};
       if (correct_gradient) correct(Gm, L);
       out.drho[i] = drho;
       out.dE[i] = dE;
