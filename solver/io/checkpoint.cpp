@@ -33,6 +33,11 @@ void write_checkpoint(const std::string& path, run::Simulation& sim) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     auto f = h5::File::create(tmp.string());
     for (const auto& n : fields(sim)) f.write("/" + n.name, *n.f, n.units);
+    // where the neighbour list was built, so that a restart rebuilds the very same list
+    f.ensure_group("/neighbours");
+    const char* ax = "xyz";
+    for (int d = 0; d < 3; ++d)
+      f.write(std::string("/neighbours/x_build_") + ax[d], sim.neighbours().build_positions()[d], "m");
     f.set_attr("/", "time_s", sim.time());
     f.set_attr("/", "step", static_cast<double>(sim.steps()));
     f.set_attr("/", "last_dt_s", sim.last_dt());
@@ -54,6 +59,14 @@ void read_checkpoint(const std::string& path, run::Simulation& sim) {
     auto v = f.read("/" + n.name);
     if (v.size() != n.f->size()) throw InputError(path + ": /" + n.name + ": wrong length");
     *n.f = std::move(v);
+  }
+  if (f.exists("/neighbours/x_build_z")) {
+    const char* ax = "xyz";
+    for (int d = 0; d < 3; ++d) {
+      auto v = f.read(std::string("/neighbours/x_build_") + ax[d]);
+      if (v.size() != sim.particles().n) throw InputError(path + ": /neighbours: wrong length");
+      sim.restart_build_positions()[d] = std::move(v);
+    }
   }
   sim.set_time(f.attr_double("/", "time_s"), static_cast<long>(f.attr_double("/", "step")));
   if (f.has_attr("/", "last_dt_s")) sim.set_last_dt(f.attr_double("/", "last_dt_s"));

@@ -52,7 +52,9 @@ Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_f
 
 void Simulation::refresh() {
   eos_->evaluate(p_);
-  nl_.build(p_);
+  if (restart_x_build_[0].size() == p_.n) nl_.build_at(p_, restart_x_build_);
+  else nl_.build(p_);  // checkpoint without build positions: same physics, round-off differs
+  restart_x_build_ = {};
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -57,7 +57,9 @@ class Simulation {
   double peak_face_strain_rate() const { return peak_face_rate_; }
   bool rod_at_rest() const;
   bool rod_left_anvil() const;
-  void refresh();  // EOS and neighbours after a restart
+  void refresh();  // EOS and neighbours after a restart (list rebuilt at its stored build positions)
+  const sph::NeighbourList& neighbours() const { return nl_; }
+  sph::Vec3Field& restart_build_positions() { return restart_x_build_; }
 
  private:
   std::optional<Failure> check_state() const;
@@ -68,6 +70,7 @@ class Simulation {
   sph::Particles p_;
   sph::Rates rates_;
   sph::NeighbourList nl_;
+  sph::Vec3Field restart_x_build_;
   std::unique_ptr<material::Material> material_;
   std::unique_ptr<material::SolverEos> eos_;
   eos::RangePolicy policy_;

@@ -6,12 +6,13 @@
 
 namespace annsph::sph {
 
-void NeighbourList::build(const Particles& p) {
+void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   const std::size_t n = p.n;
+  Vec3Field x_copy = x;  // x may be our own x_at_build_
   const double rc = 2 * p.h + skin_, rc2 = rc * rc;
   double lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
-    const auto [a, b] = std::minmax_element(p.x[d].begin(), p.x[d].end());
+    const auto [a, b] = std::minmax_element(x_copy[d].begin(), x_copy[d].end());
     lo[d] = *a;
     hi[d] = *b;
   }
@@ -20,7 +21,7 @@ void NeighbourList::build(const Particles& p) {
   const long ncells = static_cast<long>(nc[0]) * nc[1] * nc[2];
   if (ncells > 200'000'000) throw std::runtime_error("neighbour search: particles spread over an absurd volume");
   auto cell_of = [&](std::size_t i, int c[3]) {
-    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((p.x[d][i] - lo[d]) / rc));
+    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((x_copy[d][i] - lo[d]) / rc));
   };
   // counting sort of particles into cells (deterministic order)
   std::vector<std::uint32_t> cell_start(ncells + 1, 0), cell_items(n);
@@ -48,7 +49,7 @@ void NeighbourList::build(const Particles& p) {
           for (std::uint32_t k = cell_start[cc]; k < cell_start[cc + 1]; ++k) {
             const std::uint32_t j = cell_items[k];
             if (j == i) continue;
-            const double dxv = p.x[0][i] - p.x[0][j], dyv = p.x[1][i] - p.x[1][j], dzv = p.x[2][i] - p.x[2][j];
+            const double dxv = x_copy[0][i] - x_copy[0][j], dyv = x_copy[1][i] - x_copy[1][j], dzv = x_copy[2][i] - x_copy[2][j];
             if (dxv * dxv + dyv * dyv + dzv * dzv < rc2) emit(j);
           }
         }
@@ -66,8 +67,9 @@ void NeighbourList::build(const Particles& p) {
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t k = offset_[i];
     visit(i, [&](std::uint32_t j) { index_[k++] = j; });
+    std::sort(index_.begin() + offset_[i], index_.begin() + offset_[i + 1]);
   }
-  x_at_build_ = p.x;
+  x_at_build_ = std::move(x_copy);
   ++builds_;
 }
 

@@ -2,7 +2,10 @@
 // Full (both-direction) neighbour lists from a cell list, with a skin: the list holds every
 // pair closer than 2h + skin and stays valid until some particle has moved skin/2 since the
 // build. Full lists let every particle sum its own neighbours, so threads never write to the
-// same particle and results do not depend on the thread count.
+// same particle and results do not depend on the thread count. Each particle's neighbours are
+// sorted by index, so the list (and the order of every sum) depends only on the positions it
+// was built at, not on the cell grid: a restart rebuilds the same list from the stored build
+// positions.
 #include <cstdint>
 #include <vector>
 
@@ -13,7 +16,10 @@ namespace annsph::sph {
 class NeighbourList {
  public:
   explicit NeighbourList(double skin) : skin_(skin) {}
-  void build(const Particles& p);
+  void build(const Particles& p) { build_at(p, p.x); }
+  // Builds from the given positions (a copy is kept for the displacement test).
+  void build_at(const Particles& p, const Vec3Field& x);
+  const Vec3Field& build_positions() const { return x_at_build_; }
   // Rebuilds if a particle moved more than skin/2 since the last build; returns true if it did.
   bool update(const Particles& p);
   std::uint32_t begin(std::size_t i) const { return offset_[i]; }
