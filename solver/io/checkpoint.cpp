@@ -22,6 +22,7 @@ std::vector<Named> fields(run::Simulation& sim) {
   for (int k = 0; k < 9; ++k) v.push_back({"u_" + std::to_string(k), &p.u[k], "1"});
   for (int k = 0; k < 9; ++k) v.push_back({"w_" + std::to_string(k), &p.w[k], "1"});
   for (int k = 0; k < 9; ++k) v.push_back({"S_" + std::to_string(k), &p.S[k], "Pa"});
+  for (int k = 0; k < 9; ++k) v.push_back({"gradient_correction_" + std::to_string(k), &sim.gradient_correction()[k], "1"});
   auto st = sim.material().state();
   auto names = sim.material().state_names();
   for (size_t k = 0; k < st.size(); ++k) v.push_back({"material/" + names[k], st[k], "SI"});
@@ -41,6 +42,10 @@ void write_checkpoint(const std::string& path, run::Simulation& sim) {
     f.set_attr("/", "time_s", sim.time());
     f.set_attr("/", "step", static_cast<double>(sim.steps()));
     f.set_attr("/", "last_dt_s", sim.last_dt());
+    const auto eb = sim.energy_budget();
+    f.set_attr("/", "energy_initial_J", sim.initial_energy());
+    f.set_attr("/", "energy_stored_J", eb.stored);
+    f.set_attr("/", "energy_anvil_loss_J", eb.anvil_loss);
     f.set_attr("/", "initial_kinetic_J", sim.initial_kinetic());
     f.set_attr("/", "gauge_dz_m", sim.gauge().dz_offset);
     f.set_attr("/", "gauge_dd_m", sim.gauge().dd_offset);
@@ -71,6 +76,9 @@ void read_checkpoint(const std::string& path, run::Simulation& sim) {
   sim.set_time(f.attr_double("/", "time_s"), static_cast<long>(f.attr_double("/", "step")));
   if (f.has_attr("/", "last_dt_s")) sim.set_last_dt(f.attr_double("/", "last_dt_s"));
   sim.set_initial_kinetic(f.attr_double("/", "initial_kinetic_J"));
+  if (f.has_attr("/", "energy_initial_J"))
+    sim.set_energy_accounts(f.attr_double("/", "energy_initial_J"), f.attr_double("/", "energy_stored_J"),
+                            f.attr_double("/", "energy_anvil_loss_J"));
   sim.set_gauge({f.attr_double("/", "gauge_dz_m"), f.attr_double("/", "gauge_dd_m")});
   sim.refresh();
 }

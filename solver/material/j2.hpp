@@ -20,6 +20,7 @@ double j2_radial_return(const J2Params& prm, const double* e, double* w, double&
 class J2 : public Material {
  public:
   explicit J2(J2Params prm) : prm_(prm) {}
+  double heat_fraction() const override { return prm_.heating_fraction; }
   std::string name() const override { return "j2"; }
   void initialise(sph::Particles& p, std::uint64_t) override { ep_.assign(p.n, 0.0); }
   StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) override;

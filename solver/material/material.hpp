@@ -20,6 +20,8 @@ class Material {
   virtual ~Material() = default;
   virtual std::string name() const = 0;
   virtual bool deviatoric() const { return true; }
+  // share of the plastic work that becomes heat (the rest is stored in the microstructure)
+  virtual double heat_fraction() const { return 1.0; }
   virtual void initialise(sph::Particles& p, std::uint64_t seed) = 0;
   // L: velocity gradient of the step. Writes p.u, p.w, p.S and p.wdot_work.
   virtual StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) = 0;

@@ -1,5 +1,7 @@
 #include "shot_runner.hpp"
 
+#include <omp.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -52,7 +54,8 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       out.ok = false;
       out.end_reason = "failed";
       nlohmann::json f = {{"step", fail->step}, {"particle", fail->particle}, {"quantity", fail->quantity},
-                          {"detail", fail->detail}, {"time_s", sim.time()},
+                          {"detail", fail->detail}, {"time_s", sim.time()}, {"wall_time_s", wall()},
+                          {"scene", sc.source},
                           {"kept", "last good checkpoint.h5 and snapshots are from before this step"}};
       write_text_atomically(fs::path(dir) / "failure.json", [&](std::ostream& o) { o << f.dump(2) << "\n"; });
       std::fprintf(stderr, "sph-taylor: stopped at step %ld: particle %zu: %s\n", fail->step, fail->particle,
@@ -94,6 +97,7 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
   const auto& p = sim.particles();
   const double Lf = sim.gauge().length(p), Df = sim.gauge().face_diameter(p);
   const auto& pt = sim.phase_times();
+  const EnergyBudget eb = sim.energy_budget();
   out.summary = {
       {"units", "SI except where the key says mm"},
       {"end_reason", out.end_reason},
@@ -111,6 +115,10 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       {"plasticity_substeps", sim.plastic_substeps()},
       {"neighbour_builds", sim.neighbour_builds()},
       {"wall_time_s", wall()},
+      {"threads", omp_get_max_threads()},
+      {"energy_J", {{"initial_total", sim.initial_energy()}, {"kinetic", eb.kinetic}, {"internal", eb.internal},
+                    {"elastic_deviatoric", eb.elastic}, {"stored_plastic", eb.stored}, {"anvil_loss", eb.anvil_loss}}},
+      {"energy_error", (eb.total() - sim.initial_energy()) / sim.initial_kinetic()},
       {"time_per_phase_s",
        {{"neighbours", pt.neighbours}, {"eos", pt.eos}, {"sph_sums", pt.sph}, {"material", pt.material},
         {"integrate", pt.integrate}, {"output", t_out}}},

@@ -47,7 +47,10 @@ Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_f
   eos_outside_ += eos_->evaluate(p_);
   gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter);
   ke0_ = diagnostics().kinetic;
+  e0_ = energy_budget().total();
   nl_.build(p_);
+  // the first force pass needs the correction of the initial geometry
+  sph::compute_kinematics(p_, nl_, scene_.gradient_correction, 0.0, rates_);
 }
 
 void Simulation::refresh() {
@@ -71,6 +74,34 @@ Diagnostics Simulation::diagnostics() const {
     d.min_density = std::min(d.min_density, p_.rho[i]);
   }
   return d;
+}
+
+EnergyBudget Simulation::energy_budget() const {
+  EnergyBudget b;
+  double el = 0, ie = 0;
+#pragma omp parallel for schedule(static) reduction(+ : el, ie)
+  for (std::size_t i = 0; i < p_.n; ++i) {
+    ie += p_.E[i];
+    if (p_.S[0].empty()) continue;
+    double s = 0;
+    for (int k = 0; k < 9; ++k) s += p_.S[k][i] * (p_.u[k][i] - p_.w[k][i]);
+    el += s / (2 * p_.rho[i]);
+  }
+  b.kinetic = kinetic_energy();
+  b.internal = p_.mass * ie;
+  b.elastic = p_.mass * el;
+  b.stored = stored_;
+  b.anvil_loss = anvil_loss_;
+  return b;
+}
+
+void Simulation::account_stored_work(double dt) {
+  const double hf = material_->heat_fraction();
+  if (hf <= 0 || hf >= 1) return;  // all heat (nothing stored), or not tracked
+  double s = 0;
+#pragma omp parallel for schedule(static) reduction(+ : s)
+  for (std::size_t i = 0; i < p_.n; ++i) s += p_.wdot_work[i];
+  stored_ += p_.mass * s * (1 / hf - 1) * dt;
 }
 
 double Simulation::kinetic_energy() const {
@@ -163,8 +194,11 @@ material::StepStats Simulation::euler_step() {
   t0 = Clock::now();
   const bool euler = scene_.integrator == "euler";
   const double zw = z_wall_, dt = dt_;
-#pragma omp parallel for schedule(static)
+  account_stored_work(dt);
+  double lost = 0;
+#pragma omp parallel for schedule(static) reduction(+ : lost)
   for (std::size_t i = 0; i < p_.n; ++i) {
+    const double vz_arrival = p_.v[2][i];
     for (int d = 0; d < 3; ++d) {
       const double v_old = p_.v[d][i];
       p_.v[d][i] += rates_.dv[d][i] * dt;
@@ -174,9 +208,12 @@ material::StepStats Simulation::euler_step() {
     p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt;    // (36)
     if (p_.x[2][i] < zw) {  // rigid, impenetrable, frictionless anvil
       p_.x[2][i] = zw;
-      if (p_.v[2][i] < 0) p_.v[2][i] = 0;
+      // the anvil takes the kinetic energy the particle arrived with; what this step's force added
+      // was not paid for by any motion
+      if (p_.v[2][i] < 0) lost += vz_arrival * vz_arrival, p_.v[2][i] = 0;
     }
   }
+  anvil_loss_ += 0.5 * p_.mass * lost;
   record_face_rate();
   times_.integrate += since(t0);
   return ms;
@@ -195,14 +232,21 @@ material::StepStats Simulation::leapfrog_step() {
   t0 = Clock::now();
   // v_{n+1/2} = v_{n-1/2} + a_n (dt_{n-1} + dt_n)/2; the first step starts from v_0 (half kick)
   const double dt = dt_, kick = steps_ == 0 ? 0.5 * dt : 0.5 * (dt_prev_ + dt), zw = z_wall_;
-#pragma omp parallel for schedule(static)
+  double lost = 0;
+#pragma omp parallel for schedule(static) reduction(+ : lost)
   for (std::size_t i = 0; i < p_.n; ++i) {
+    const double vz_arrival = p_.v[2][i];
     for (int d = 0; d < 3; ++d) p_.v[d][i] += rates_.dv[d][i] * kick;
     // the anvil as a kinematic constraint on the step's velocity: a particle that would cross it
     // lands on it, and the kinematic pass sees the motion that really happens
     const double z_next = p_.x[2][i] + p_.v[2][i] * dt;
-    if (z_next < zw) p_.v[2][i] = std::min(0.0, (zw - p_.x[2][i]) / dt);
+    if (z_next < zw) {
+      const double v_new = std::min(0.0, (zw - p_.x[2][i]) / dt);
+      lost += std::max(0.0, vz_arrival * vz_arrival - v_new * v_new);  // as in euler_step
+      p_.v[2][i] = v_new;
+    }
   }
+  anvil_loss_ += 0.5 * p_.mass * lost;
   times_.integrate += since(t0);
 
   t0 = Clock::now();
@@ -214,6 +258,7 @@ material::StepStats Simulation::leapfrog_step() {
   times_.material += since(t0);
 
   t0 = Clock::now();
+  account_stored_work(dt);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p_.n; ++i) {
     for (int d = 0; d < 3; ++d) p_.x[d][i] += p_.v[d][i] * dt;

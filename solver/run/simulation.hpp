@@ -23,6 +23,15 @@ struct Failure {  // why the run stopped early
   std::string quantity, detail;
 };
 
+// Energy budget of the rod (J). Nothing leaves it but the kinetic energy the anvil constraint
+// removes from particles that reach it; total() - initial total is the integration error.
+struct EnergyBudget {
+  double kinetic = 0, internal = 0, elastic = 0;  // elastic: deviatoric, sum m S:(u - w) / (2 rho)
+  double stored = 0;      // plastic work not turned into heat (Material::heat_fraction)
+  double anvil_loss = 0;  // kinetic energy removed by the anvil constraint
+  double total() const { return kinetic + internal + elastic + stored + anvil_loss; }
+};
+
 struct Diagnostics {
   double kinetic = 0, internal = 0;  // J
   double max_von_mises = 0, max_temperature = 0, min_density = 0;
@@ -49,6 +58,10 @@ class Simulation {
   double initial_kinetic() const { return ke0_; }
   void set_initial_kinetic(double k) { ke0_ = k; }
   Diagnostics diagnostics() const;
+  EnergyBudget energy_budget() const;
+  double initial_energy() const { return e0_; }
+  // restart: the accumulated terms of the budget
+  void set_energy_accounts(double e0, double stored, double anvil) { e0_ = e0, stored_ = stored, anvil_loss_ = anvil; }
   double kinetic_energy() const;  // J
   const PhaseTimes& phase_times() const { return times_; }
   long eos_out_of_range() const { return eos_outside_; }
@@ -59,6 +72,8 @@ class Simulation {
   bool rod_left_anvil() const;
   void refresh();  // EOS and neighbours after a restart (list rebuilt at its stored build positions)
   const sph::NeighbourList& neighbours() const { return nl_; }
+  // per-particle gradient correction the next force pass uses (checkpointed)
+  sph::Tensor& gradient_correction() { return rates_.A; }
   sph::Vec3Field& restart_build_positions() { return restart_x_build_; }
 
  private:
@@ -78,6 +93,8 @@ class Simulation {
   double t_ = 0, dt_ = 0, dt_prev_ = 0, ke0_ = 0, peak_face_rate_ = 0;
   long steps_ = 0, eos_outside_ = 0, substeps_ = 0;
   double z_wall_ = 0;
+  double e0_ = 0, stored_ = 0, anvil_loss_ = 0;  // J
+  void account_stored_work(double dt);
   PhaseTimes times_;
 };
 

@@ -16,6 +16,7 @@ void Rates::resize(std::size_t count) {
   drho.assign(count, 0.0);
   dE.assign(count, 0.0);
   for (auto& c : L) c.assign(count, 0.0);
+  for (int k = 0; k < 9; ++k) A[k].assign(count, k % 4 == 0 ? 1.0 : 0.0);
 }
 
 }  // namespace annsph::sph

@@ -26,12 +26,11 @@ struct Particles {
   void resize(std::size_t count);
 };
 
-// What a neighbour contributes to the SPH sums, packed per particle (128 bytes, two cache
-// lines) so the pair loop reads one contiguous record instead of 18 separate arrays.
+// What a neighbour contributes to the SPH sums, packed per particle so the pair loop reads one
+// contiguous record instead of 20 separate arrays.
 struct alignas(64) PairData {
-  double x, y, z, vx, vy, vz, rho, P, c;
-  double s[6];  // S_xx S_yy S_zz S_xy S_xz S_yz
-  double inv_rho;
+  double x, y, z, vx, vy, vz, rho, P, c, inv_rho;
+  double T[9];  // sigma A: stress times the particle's gradient correction (sph/rates.hpp), row-major
 };
 
 // Rates from the SPH sums (MODEL.md 32, 33, 36, 37), and the sums' scratch space.
@@ -41,6 +40,7 @@ struct Rates {
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)
   Tensor L;       // velocity gradient, L_ij = d v_j / d x_i (MODEL.md notation)
+  Tensor A;       // gradient correction -G^-1 per particle (identity without correction), from the last kinematic pass
   void resize(std::size_t count);
 };
 

@@ -9,7 +9,7 @@ namespace annsph::sph {
 namespace {
 
 // Packs what a neighbour contributes into one record per particle; positions at x + shift v.
-void pack(const Particles& p, bool deviatoric, double shift, std::vector<PairData>& pd) {
+void pack(const Particles& p, const Tensor& A, bool deviatoric, double shift, std::vector<PairData>& pd) {
   const std::size_t n = p.n;
   pd.resize(n);
 #pragma omp parallel for schedule(static)
@@ -18,31 +18,27 @@ void pack(const Particles& p, bool deviatoric, double shift, std::vector<PairDat
     d.x = p.x[0][i] + shift * p.v[0][i], d.y = p.x[1][i] + shift * p.v[1][i], d.z = p.x[2][i] + shift * p.v[2][i];
     d.vx = p.v[0][i], d.vy = p.v[1][i], d.vz = p.v[2][i];
     d.rho = p.rho[i], d.P = p.P[i], d.c = p.c[i], d.inv_rho = 1.0 / p.rho[i];
-    if (deviatoric) {
-      d.s[0] = p.S[0][i], d.s[1] = p.S[4][i], d.s[2] = p.S[8][i];
-      d.s[3] = p.S[1][i], d.s[4] = p.S[2][i], d.s[5] = p.S[5][i];
-    } else {
-      for (double& v : d.s) v = 0;
-    }
+    double sig[9];
+    for (int k = 0; k < 9; ++k) sig[k] = (deviatoric ? p.S[k][i] : 0.0) - (k % 4 == 0 ? p.P[i] : 0.0);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        d.T[3 * r + c] = sig[3 * r] * A[c][i] + sig[3 * r + 1] * A[3 + c][i] + sig[3 * r + 2] * A[6 + c][i];
   }
 }
 
-// L = -G^{-1} L_raw with G = sum_b V_b x_ab (x) x_ab f: exact for linear fields up to the free
-// surface, where the raw sum (37) turns a rigid rotation into spurious strain.
-void correct(const double Gm[9], double L[9]) {
+// A = -G^{-1}; false (and A untouched) when G is near singular: a particle with too few
+// neighbours keeps the raw sums.
+bool correction(const double Gm[9], double A[9]) {
   const double det = Gm[0] * (Gm[4] * Gm[8] - Gm[5] * Gm[7]) - Gm[1] * (Gm[3] * Gm[8] - Gm[5] * Gm[6]) +
                      Gm[2] * (Gm[3] * Gm[7] - Gm[4] * Gm[6]);
-  if (std::fabs(det) <= 1e-6) return;  // G ~ -I inside; a particle with too few neighbours keeps (37)
-  const double inv[9] = {(Gm[4] * Gm[8] - Gm[5] * Gm[7]) / det, (Gm[2] * Gm[7] - Gm[1] * Gm[8]) / det,
-                         (Gm[1] * Gm[5] - Gm[2] * Gm[4]) / det, (Gm[5] * Gm[6] - Gm[3] * Gm[8]) / det,
-                         (Gm[0] * Gm[8] - Gm[2] * Gm[6]) / det, (Gm[2] * Gm[3] - Gm[0] * Gm[5]) / det,
-                         (Gm[3] * Gm[7] - Gm[4] * Gm[6]) / det, (Gm[1] * Gm[6] - Gm[0] * Gm[7]) / det,
-                         (Gm[0] * Gm[4] - Gm[1] * Gm[3]) / det};
-  double Lc[9];
-  for (int r_ = 0; r_ < 3; ++r_)
-    for (int c_ = 0; c_ < 3; ++c_)
-      Lc[3 * r_ + c_] = -(inv[3 * r_] * L[c_] + inv[3 * r_ + 1] * L[3 + c_] + inv[3 * r_ + 2] * L[6 + c_]);
-  for (int k = 0; k < 9; ++k) L[k] = Lc[k];
+  if (std::fabs(det) <= 1e-6) return false;  // G ~ -I inside
+  const double s = -1 / det;
+  A[0] = s * (Gm[4] * Gm[8] - Gm[5] * Gm[7]), A[1] = s * (Gm[2] * Gm[7] - Gm[1] * Gm[8]);
+  A[2] = s * (Gm[1] * Gm[5] - Gm[2] * Gm[4]), A[3] = s * (Gm[5] * Gm[6] - Gm[3] * Gm[8]);
+  A[4] = s * (Gm[0] * Gm[8] - Gm[2] * Gm[6]), A[5] = s * (Gm[2] * Gm[3] - Gm[0] * Gm[5]);
+  A[6] = s * (Gm[3] * Gm[7] - Gm[4] * Gm[6]), A[7] = s * (Gm[1] * Gm[6] - Gm[0] * Gm[7]);
+  A[8] = s * (Gm[0] * Gm[4] - Gm[1] * Gm[3]);
+  return true;
 }
 
 // One pass over every particle's neighbours; Force and Kin select which sums it forms, so the
@@ -60,8 +56,9 @@ void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradien
     const PairData& a_ = pd[i];
     const double xi = a_.x, yi = a_.y, zi = a_.z, vxi = a_.vx, vyi = a_.vy, vzi = a_.vz;
     const double ri = a_.rho, Pi = a_.P, ci = a_.c, inv_ri = a_.inv_rho;
-    const double s0 = a_.s[0], s1 = a_.s[1], s2 = a_.s[2], s3 = a_.s[3], s4 = a_.s[4], s5 = a_.s[5];
-    double drho = 0, dE = 0, ax = 0, ay = 0, az = 0;
+    const double T0 = a_.T[0], T1 = a_.T[1], T2 = a_.T[2], T3 = a_.T[3], T4 = a_.T[4], T5 = a_.T[5], T6 = a_.T[6],
+                 T7 = a_.T[7], T8 = a_.T[8];
+    double drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
     double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
     double G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
     const std::uint32_t kb = nl.begin(i), ke = nl.end(i);
@@ -83,17 +80,19 @@ void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradien
       const double inv = inv_ri * b_.inv_rho;
       const double mf = m * f;
       if constexpr (Force) {
-        const double iso = -(Pi + b_.P) * inv - Theta;  // -P I part of (sigma_a + sigma_b)/(rho rho) - Theta I
-        // deviator part of (sigma_a + sigma_b) x_ab / (rho_a rho_b)
-        const double sxx = (s0 + b_.s[0]) * inv, syy = (s1 + b_.s[1]) * inv, szz = (s2 + b_.s[2]) * inv;
-        const double sxy = (s3 + b_.s[3]) * inv, sxz = (s4 + b_.s[4]) * inv, syz = (s5 + b_.s[5]) * inv;
-        ax += mf * (iso * dx + sxx * dx + sxy * dy + sxz * dz);  // (33)
-        ay += mf * (iso * dy + sxy * dx + syy * dy + syz * dz);
-        az += mf * (iso * dz + sxz * dx + syz * dy + szz * dz);
+        // (33) with the correction: (T_a + T_b) x_ab / (rho_a rho_b) - Theta x_ab, T = sigma A
+        const double* Tb = b_.T;
+        const double t0 = (T0 + Tb[0]) * inv - Theta, t1 = (T1 + Tb[1]) * inv, t2 = (T2 + Tb[2]) * inv;
+        const double t3 = (T3 + Tb[3]) * inv, t4 = (T4 + Tb[4]) * inv - Theta, t5 = (T5 + Tb[5]) * inv;
+        const double t6 = (T6 + Tb[6]) * inv, t7 = (T7 + Tb[7]) * inv, t8 = (T8 + Tb[8]) * inv - Theta;
+        ax += mf * (t0 * dx + t1 * dy + t2 * dz);
+        ay += mf * (t3 * dx + t4 * dy + t5 * dz);
+        az += mf * (t6 * dx + t7 * dy + t8 * dz);
       }
       if constexpr (Kin) {
-        drho += m * vx * f;                                  // (32)
-        dE += 0.5 * mf * ((Pi + b_.P) * inv + Theta) * vx;   // (36), reversible + viscous part
+        drho += m * vx * f;                        // (32)
+        dE += 0.5 * mf * (Pi + b_.P) * inv * vx;   // (36), reversible part
+        dEv += 0.5 * mf * Theta * vx;              // (36), viscous heating
         // (37): L_kl += (m_b / rho_b) x_ab,k (v_b - v_a)_l f
         const double wj = m * b_.inv_rho * f;
         const double wx = wj * dx, wy = wj * dy, wz = wj * dz;
@@ -109,10 +108,19 @@ void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradien
     if constexpr (Kin) {
       double L[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
       const double Gm[9] = {G0, G1, G2, G1, G4, G5, G2, G5, G8};
-      if (correct_gradient) correct(Gm, L);
+      double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      if (correct_gradient && correction(Gm, A)) {
+        double Lc[9];
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) Lc[3 * r + c] = A[3 * r] * L[c] + A[3 * r + 1] * L[3 + c] + A[3 * r + 2] * L[6 + c];
+        for (int k = 0; k < 9; ++k) L[k] = Lc[k];
+        const double divv = L[0] + L[4] + L[8];
+        drho = -ri * divv;      // consistent with the corrected force (header)
+        dE = -Pi / ri * divv;
+      }
       out.drho[i] = drho;
-      out.dE[i] = dE;
-      for (int k = 0; k < 9; ++k) out.L[k][i] = L[k];
+      out.dE[i] = dE + dEv;
+      for (int k = 0; k < 9; ++k) out.L[k][i] = L[k], out.A[k][i] = A[k];
     }
   }
 }
@@ -120,18 +128,18 @@ void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradien
 }  // namespace
 
 void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, bool correct_gradient, Rates& out) {
-  pack(p, deviatoric, 0.0, out.pair_data);
+  pack(p, out.A, deviatoric, 0.0, out.pair_data);
   pair_pass<true, true>(p, nl, correct_gradient, out);
 }
 
 void compute_forces(const Particles& p, const NeighbourList& nl, bool deviatoric, Rates& out) {
-  pack(p, deviatoric, 0.0, out.pair_data);
+  pack(p, out.A, deviatoric, 0.0, out.pair_data);
   pair_pass<true, false>(p, nl, false, out);
 }
 
 void compute_kinematics(const Particles& p, const NeighbourList& nl, bool correct_gradient, double shift,
                         Rates& out) {
-  pack(p, false, shift, out.pair_data);
+  pack(p, out.A, false, shift, out.pair_data);
   pair_pass<false, true>(p, nl, correct_gradient, out);
 }
 

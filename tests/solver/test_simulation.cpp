@@ -124,6 +124,28 @@ TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
   EXPECT_GT(vz / sim.particles().n, 2.0);
 }
 
+// The budget kinetic + internal + elastic + stored + anvil loss stays at its initial value: every
+// joule the viscosity, the plasticity or the anvil takes is accounted for.
+TEST(Simulation, EnergyBudgetOfAPlasticShotCloses) {
+  for (const char* integrator : {"symplectic", "leapfrog"}) {
+    SCOPED_TRACE(integrator);
+    auto j = small_scene("dislocation", 150);
+    j["time"]["integrator"] = integrator;
+    j["time"]["cfl"] = std::string(integrator) == "leapfrog" ? 0.3 : 0.05;
+    run::Simulation sim(make(j));
+    while (sim.time() < 15e-6) ASSERT_FALSE(sim.step().has_value());
+    const auto b = sim.energy_budget();
+    const double err = (b.total() - sim.initial_energy()) / sim.initial_kinetic();
+    std::printf("[ measured ] %s: KE %.3f, heat %.3f, elastic %.3f, stored %.3f, anvil %.3f of KE0; error %.2e\n", integrator,
+                b.kinetic / sim.initial_kinetic(), (b.internal - sim.initial_energy() + sim.initial_kinetic()) / sim.initial_kinetic(),
+                b.elastic / sim.initial_kinetic(), b.stored / sim.initial_kinetic(), b.anvil_loss / sim.initial_kinetic(), err);
+    EXPECT_LT(b.kinetic, 0.5 * sim.initial_kinetic());  // the plasticity did work
+    EXPECT_GT(b.stored, 0.0);
+    // the symplectic Euler advances the stress with the old velocity: a few per cent of error
+    EXPECT_LT(std::fabs(err), std::string(integrator) == "leapfrog" ? 0.03 : 0.08);
+  }
+}
+
 TEST(Simulation, BlowUpStopsNamingStepParticleAndQuantityAndKeepsTheCheckpoint) {
   auto j = small_scene("elastic", 50);
   j["output"]["checkpoint_every_s"] = 1e-7;

@@ -11,6 +11,7 @@ namespace annsph::material {
 class DislocationMaterial : public Material {
  public:
   explicit DislocationMaterial(DislocationParams prm) : prm_(prm) {}
+  double heat_fraction() const override { return 1 - prm_.eta; }
   std::string name() const override { return "dislocation"; }
   void initialise(sph::Particles& p, std::uint64_t seed) override;
   StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) override;

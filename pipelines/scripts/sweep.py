@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Runs many sph-taylor scenes side by side (a pool of JOBS single-threaded runs) and skips the
+ones already done: a run counts as done when its summary.json exists and records the same scene.
+Used by solver_study.py and calibrate.py; a failed run is reported with its command and log and
+makes the sweep fail after the others have finished (their results are kept)."""
+import json, os, subprocess, sys
+from concurrent.futures import ThreadPoolExecutor
+
+def done(scene_path, out_dir):
+    p = os.path.join(out_dir, "summary.json")
+    if not os.path.exists(p):
+        return False
+    try:
+        return json.load(open(p))["scene"] == json.load(open(scene_path))
+    except (ValueError, KeyError):
+        return False
+
+def run_all(sph_taylor, runs, jobs, threads=1, quiet=False):
+    """runs: list of (scene_path, out_dir). Returns {out_dir: summary dict or None on failure}."""
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    todo = [(s, o) for s, o in runs if not done(s, o)]
+    if not quiet:
+        print("sweep: %d runs, %d already done, %d to run (%d at a time)" % (len(runs), len(runs) - len(todo), len(todo), jobs),
+              flush=True)
+
+    def one(so):
+        s, o = so
+        os.makedirs(o, exist_ok=True)
+        log = os.path.join(o, "run.log")
+        with open(log, "w") as f:
+            rc = subprocess.call([sph_taylor, "--scene", s, "--out", o], stdout=f, stderr=subprocess.STDOUT, env=env)
+        if rc != 0 or not os.path.exists(os.path.join(o, "summary.json")):
+            tail = open(log).read().splitlines()[-3:]
+            print("sweep: FAILED (exit %d): %s --scene %s --out %s; log %s\n  %s" % (rc, sph_taylor, s, o, log, "\n  ".join(tail)),
+                  flush=True)
+            return False
+        if not quiet:
+            print("sweep: done %s" % o, flush=True)
+        return True
+
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:
+        ok = list(ex.map(one, todo))
+    results = {}
+    for s, o in runs:
+        p = os.path.join(o, "summary.json")
+        results[o] = json.load(open(p)) if os.path.exists(p) else None
+    return results, all(ok)
+
+def set_key(scene, dotted, value):
+    node = scene
+    keys = dotted.split(".")
+    for k in keys[:-1]:
+        node = node.setdefault(k, {})
+    node[keys[-1]] = value
+
+def write_json_atomic(obj, path):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(obj, f, indent=2)
+    os.replace(tmp, path)
