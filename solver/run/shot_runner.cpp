@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -50,7 +51,17 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
     if (sim.steps() >= sc.max_steps) { out.end_reason = "step limit reached"; break; }
     if (sim.steps() > 10 && sim.rod_left_anvil()) { out.end_reason = "rod left the anvil"; break; }
     if (sim.steps() > 10 && sim.rod_at_rest()) { out.end_reason = "rod at rest"; break; }
-    if (auto fail = sim.step()) {
+    std::optional<Failure> fail = sim.step();
+    if (!fail && sim.steps() % 20 == 0) {
+      const double err = (sim.energy_budget().total() - sim.initial_energy()) / sim.initial_kinetic();
+      if (!(std::fabs(err) <= sc.max_energy_error)) {
+        char b[200];
+        std::snprintf(b, sizeof b, "energy budget off by %.3g of the initial kinetic energy (limit /time/max_energy_error = %g)",
+                      err, sc.max_energy_error);
+        fail = Failure{sim.steps(), 0, "energy budget", b};
+      }
+    }
+    if (fail) {
       out.ok = false;
       out.end_reason = "failed";
       nlohmann::json f = {{"step", fail->step}, {"particle", fail->particle}, {"quantity", fail->quantity},

@@ -226,7 +226,7 @@ material::StepStats Simulation::euler_step() {
 // wave, at the price of a second pass over the neighbours.
 material::StepStats Simulation::leapfrog_step() {
   auto t0 = Clock::now();
-  sph::compute_forces(p_, nl_, material_->deviatoric(), rates_);
+  sph::compute_forces(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
   times_.sph += since(t0);
 
   t0 = Clock::now();

@@ -76,16 +76,22 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
     s.linear_cv = e.positive("cv_J_kgK", s.linear_cv);
   }
   if (auto t = r.optional_child("time")) {
-    t->reject_unknown({"integrator", "cfl", "end_time_s", "stop_kinetic_fraction", "max_steps"});
+    t->reject_unknown({"integrator", "cfl", "end_time_s", "stop_kinetic_fraction", "max_steps", "max_energy_error"});
     s.integrator = t->one_of("integrator", {"euler", "symplectic", "leapfrog"}, s.integrator);
     s.cfl = t->in_range("cfl", 1e-4, 1.0, s.cfl);
     s.end_time = t->positive("end_time_s", s.end_time);
     s.stop_kinetic_fraction = t->in_range("stop_kinetic_fraction", 0.0, 1.0, s.stop_kinetic_fraction);
     s.max_steps = t->integer("max_steps", 1, 1000000000000L, s.max_steps);
+    s.max_energy_error = t->in_range("max_energy_error", 0.0, 1e6, s.max_energy_error);
   }
   s.orientation_seed = static_cast<std::uint64_t>(r.integer("orientation_seed", 0, 4000000000L, 1));
   s.skin_fraction = r.in_range("neighbour_skin_fraction", 0.0, 1.0, s.skin_fraction);
-  s.gradient_correction = r.one_of("velocity_gradient", {"corrected", "article"}, "corrected") == "corrected";
+  {
+    const std::string g = r.one_of("velocity_gradient", {"corrected", "consistent", "article"}, "article");
+    s.gradient_correction = g == "corrected"    ? sph::Correction::velocity_gradient
+                            : g == "consistent" ? sph::Correction::consistent
+                                                : sph::Correction::none;
+  }
   s.kernel_normalisation = r.one_of("kernel_normalisation", {"lattice", "none"}, "lattice") == "lattice";
   if (auto o = r.optional_child("output")) {
     o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "checkpoint_every_s",

@@ -7,6 +7,7 @@
 
 #include "../material/dislocation/dislocation_model.hpp"
 #include "../material/j2.hpp"
+#include "../sph/rates.hpp"
 
 namespace annsph::scene {
 
@@ -28,10 +29,13 @@ struct Scene {
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
   double skin_fraction = 0.2;               // neighbour-list skin, fraction of h
-  bool gradient_correction = true;          // per-particle normalised velocity gradient (sph/rates.hpp)
+  sph::Correction gradient_correction = sph::Correction::none;  // "article"; sph/rates.hpp
   bool kernel_normalisation = true;         // "lattice" (default) or "none" (the article's raw sums)
   std::uint64_t orientation_seed = 1;
   long max_steps = 100000000;
+  // stop when the energy budget (run/simulation.hpp) is off by more than this x initial KE: an
+  // unstable step shows up here before it shows up as NaN
+  double max_energy_error = 0.1;
   // outputs
   long timeseries_every = 50;               // steps
   double snapshot_every = 0;                // s; 0 = only the final state

@@ -9,7 +9,7 @@ namespace annsph::sph {
 namespace {
 
 // Packs what a neighbour contributes into one record per particle; positions at x + shift v.
-void pack(const Particles& p, const Tensor& A, bool deviatoric, double shift, std::vector<PairData>& pd) {
+void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, std::vector<PairData>& pd) {
   const std::size_t n = p.n;
   pd.resize(n);
 #pragma omp parallel for schedule(static)
@@ -20,15 +20,20 @@ void pack(const Particles& p, const Tensor& A, bool deviatoric, double shift, st
     d.rho = p.rho[i], d.P = p.P[i], d.c = p.c[i], d.inv_rho = 1.0 / p.rho[i];
     double sig[9];
     for (int k = 0; k < 9; ++k) sig[k] = (deviatoric ? p.S[k][i] : 0.0) - (k % 4 == 0 ? p.P[i] : 0.0);
+    if (!A) {
+      for (int k = 0; k < 9; ++k) d.T[k] = sig[k];
+      continue;
+    }
+    const Tensor& a = *A;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
-        d.T[3 * r + c] = sig[3 * r] * A[c][i] + sig[3 * r + 1] * A[3 + c][i] + sig[3 * r + 2] * A[6 + c][i];
+        d.T[3 * r + c] = sig[3 * r] * a[c][i] + sig[3 * r + 1] * a[3 + c][i] + sig[3 * r + 2] * a[6 + c][i];
   }
 }
 
 // A = -G^{-1}; false (and A untouched) when G is near singular: a particle with too few
 // neighbours keeps the raw sums.
-bool correction(const double Gm[9], double A[9]) {
+bool inverse_moment(const double Gm[9], double A[9]) {
   const double det = Gm[0] * (Gm[4] * Gm[8] - Gm[5] * Gm[7]) - Gm[1] * (Gm[3] * Gm[8] - Gm[5] * Gm[6]) +
                      Gm[2] * (Gm[3] * Gm[7] - Gm[4] * Gm[6]);
   if (std::fabs(det) <= 1e-6) return false;  // G ~ -I inside
@@ -47,7 +52,7 @@ bool correction(const double Gm[9], double A[9]) {
 // vectorises (gathers over the neighbour records); the summation order per particle is fixed by
 // its neighbour list, so the result does not depend on the thread count.
 template <bool Force, bool Kin>
-void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradient, Rates& out) {
+void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, Rates& out) {
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h;
   const double fs = 3.0 / (4.0 * kPi * h2 * h2 * h) * p.kernel_scale;  // (31) prefactor
   const PairData* pd = out.pair_data.data();
@@ -109,14 +114,16 @@ void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradien
       double L[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
       const double Gm[9] = {G0, G1, G2, G1, G4, G5, G2, G5, G8};
       double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-      if (correct_gradient && correction(Gm, A)) {
+      if (correction != Correction::none && inverse_moment(Gm, A)) {
         double Lc[9];
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) Lc[3 * r + c] = A[3 * r] * L[c] + A[3 * r + 1] * L[3 + c] + A[3 * r + 2] * L[6 + c];
         for (int k = 0; k < 9; ++k) L[k] = Lc[k];
-        const double divv = L[0] + L[4] + L[8];
-        drho = -ri * divv;      // consistent with the corrected force (header)
-        dE = -Pi / ri * divv;
+        if (correction == Correction::consistent) {  // rates that match the corrected force (header)
+          const double divv = L[0] + L[4] + L[8];
+          drho = -ri * divv;
+          dE = -Pi / ri * divv;
+        }
       }
       out.drho[i] = drho;
       out.dE[i] = dE + dEv;
@@ -127,20 +134,20 @@ void pair_pass(const Particles& p, const NeighbourList& nl, bool correct_gradien
 
 }  // namespace
 
-void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, bool correct_gradient, Rates& out) {
-  pack(p, out.A, deviatoric, 0.0, out.pair_data);
-  pair_pass<true, true>(p, nl, correct_gradient, out);
+void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
+  pack(p, correction == Correction::consistent ? &out.A : nullptr, deviatoric, 0.0, out.pair_data);
+  pair_pass<true, true>(p, nl, correction, out);
 }
 
-void compute_forces(const Particles& p, const NeighbourList& nl, bool deviatoric, Rates& out) {
-  pack(p, out.A, deviatoric, 0.0, out.pair_data);
-  pair_pass<true, false>(p, nl, false, out);
+void compute_forces(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
+  pack(p, correction == Correction::consistent ? &out.A : nullptr, deviatoric, 0.0, out.pair_data);
+  pair_pass<true, false>(p, nl, correction, out);
 }
 
-void compute_kinematics(const Particles& p, const NeighbourList& nl, bool correct_gradient, double shift,
+void compute_kinematics(const Particles& p, const NeighbourList& nl, Correction correction, double shift,
                         Rates& out) {
-  pack(p, out.A, false, shift, out.pair_data);
-  pair_pass<false, true>(p, nl, correct_gradient, out);
+  pack(p, nullptr, false, shift, out.pair_data);
+  pair_pass<false, true>(p, nl, correction, out);
 }
 
 }  // namespace annsph::sph

@@ -54,7 +54,7 @@ TEST(SphSums, VelocityGradientOfALinearFieldIsExactInside) {
   nl.build(p);
   Rates r;
   r.resize(p.n);
-  compute_rates(p, nl, false, false, r);
+  compute_rates(p, nl, false, Correction::none, r);
   int checked = 0;
   for (std::size_t i = 0; i < p.n; ++i) {
     if (!interior(p, i, 12 * h, 8 * h)) continue;
@@ -81,7 +81,7 @@ TEST(SphSums, RigidRotationHasAntisymmetricGradientAndNoDensityChange) {
   nl.build(p);
   Rates r;
   r.resize(p.n);
-  compute_rates(p, nl, false, false, r);
+  compute_rates(p, nl, false, Correction::none, r);
   for (std::size_t i = 0; i < p.n; ++i) {
     if (!interior(p, i, 12 * h, 8 * h)) continue;
     for (int a = 0; a < 3; ++a)
@@ -101,8 +101,8 @@ TEST(SphSums, CorrectedGradientIsExactUpToTheFreeSurface) {
   Rates raw, cor;
   raw.resize(p.n);
   cor.resize(p.n);
-  compute_rates(p, nl, false, false, raw);
-  compute_rates(p, nl, false, true, cor);
+  compute_rates(p, nl, false, Correction::none, raw);
+  compute_rates(p, nl, false, Correction::velocity_gradient, cor);
   double worst_raw = 0, worst_cor = 0;
   for (std::size_t i = 0; i < p.n; ++i)  // every particle, surface and edges included
     for (int a = 0; a < 3; ++a)

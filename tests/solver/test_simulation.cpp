@@ -69,7 +69,9 @@ TEST(Scene, ImpossibleValuesAreRefusedWithTheirPath) {
 }
 
 TEST(Simulation, FreeSpinningElasticBodyConservesMomentaAndEnergy) {
-  run::Simulation sim(make(small_scene("elastic", 0)));
+  auto j = small_scene("elastic", 0);
+  j["velocity_gradient"] = "consistent";  // the raw sums (37) turn the rotation into surface strain
+  run::Simulation sim(make(j));
   auto& p = sim.particles();
   const double w = 2000;  // rad/s about the rod axis, plus a drift away from the anvil
   for (std::size_t i = 0; i < p.n; ++i) p.v[0][i] = -w * p.x[1][i], p.v[1][i] = w * p.x[0][i], p.v[2][i] = 1.0;
@@ -127,16 +129,18 @@ TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
 // The budget kinetic + internal + elastic + stored + anvil loss stays at its initial value: every
 // joule the viscosity, the plasticity or the anvil takes is accounted for.
 TEST(Simulation, EnergyBudgetOfAPlasticShotCloses) {
-  for (const char* integrator : {"symplectic", "leapfrog"}) {
-    SCOPED_TRACE(integrator);
+  for (const auto& [integrator, gradient] : {std::pair{"symplectic", "article"}, std::pair{"leapfrog", "article"},
+                                            std::pair{"leapfrog", "consistent"}}) {
+    SCOPED_TRACE(std::string(integrator) + " " + gradient);
     auto j = small_scene("dislocation", 150);
     j["time"]["integrator"] = integrator;
     j["time"]["cfl"] = std::string(integrator) == "leapfrog" ? 0.3 : 0.05;
+    j["velocity_gradient"] = gradient;
     run::Simulation sim(make(j));
     while (sim.time() < 15e-6) ASSERT_FALSE(sim.step().has_value());
     const auto b = sim.energy_budget();
     const double err = (b.total() - sim.initial_energy()) / sim.initial_kinetic();
-    std::printf("[ measured ] %s: KE %.3f, heat %.3f, elastic %.3f, stored %.3f, anvil %.3f of KE0; error %.2e\n", integrator,
+    std::printf("[ measured ] %s %s: KE %.3f, heat %.3f, elastic %.3f, stored %.3f, anvil %.3f of KE0; error %.2e\n", integrator, gradient,
                 b.kinetic / sim.initial_kinetic(), (b.internal - sim.initial_energy() + sim.initial_kinetic()) / sim.initial_kinetic(),
                 b.elastic / sim.initial_kinetic(), b.stored / sim.initial_kinetic(), b.anvil_loss / sim.initial_kinetic(), err);
     EXPECT_LT(b.kinetic, 0.5 * sim.initial_kinetic());  // the plasticity did work
