@@ -4,6 +4,9 @@
 #   make -C pipelines PRESET=quick all        # CI-sized chain
 #   make -C pipelines PRESET=default all      # the README's main job
 #   make -C pipelines md | train | eos-check  # one stage (and what it needs)
+#   make -C pipelines calibrate               # A_I sweep over all shots (CAL_PARAMS, CAL_HOLDOUT)
+#   make -C pipelines solver-study            # error against run time of the solver (hours)
+#   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
 #   make -C pipelines clean-report | clean-all
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
@@ -20,14 +23,29 @@ MPIRUN ?= mpirun --allow-run-as-root -np $(NPROC)
 MD_CONFIG    := $(ROOT)/md/presets/$(PRESET).json
 TRAIN_CONFIG := $(ROOT)/trainer/presets/$(PRESET).json
 
-SOLVER_TEMPLATE ?= $(ROOT)/solver/scenes/taylor_92.6_coarse.json
+# shots: the leapfrog step at CFL 0.3 (quick, default) or the article's integrator and step (paper)
+TEMPLATE_quick   := $(ROOT)/solver/scenes/taylor_92.6_coarse.json
+TEMPLATE_default := $(ROOT)/solver/scenes/taylor_92.6_coarse.json
+TEMPLATE_paper   := $(ROOT)/solver/scenes/taylor_92.6_paper.json
+SOLVER_TEMPLATE ?= $(TEMPLATE_$(PRESET))
 TABLE := $(ROOT)/pipelines/data/taylor_copper_table_a1.csv
-# particle spacing of the shots per preset (quick: CI-sized; default: the shipped coarse scene)
+# particle spacing of the shots per preset; default: the resolution the solver study found within
+# 1 % of h = 0.4 mm (bench/results/solver_study/study.md)
 SPACING_quick   := 1.0e-3
-SPACING_default := 8.0e-4
+SPACING_default := 5.7e-4
 SPACING_paper   := 4.0e-4
 SPACING ?= $(SPACING_$(PRESET))
 SHOT_THREADS ?= 1
+# calibration (calibrate.py): parameters swept, held-out shots, resolution
+CAL_PARAMS_quick   := A_I=2,3,4
+CAL_PARAMS_default := A_I=1,2,3,4,5,6
+CAL_PARAMS_paper   := A_I=1,2,3,4,5,6
+CAL_PARAMS  ?= $(CAL_PARAMS_$(PRESET))
+CAL_HOLDOUT ?= 48.5,87.0
+CAL_SPACING ?= $(SPACING)
+# solver study and stability suite run on the shipped EOS unless told otherwise
+STUDY_EOS ?= $(ROOT)/pipelines/eos/Cu.EOS.ANNp
+STUDY_SKIP ?= euler:0.01:5.7e-4,leapfrog:0.01:5.7e-4,leapfrog:0.01:4e-4,leapfrog:0.03:4e-4,euler:0.03:4e-4
 
 DATA  := $(RUN)/md/isotherms.h5
 EOS   := $(RUN)/eos/Cu.EOS.ANNp
@@ -36,11 +54,12 @@ CHECK := $(RUN)/eos-check/validation.csv
 SHOT_NAMES := $(shell $(PYTHON) -c "import csv;print(' '.join('v'+r['velocity_m_s'] for r in csv.DictReader(l for l in open('$(TABLE)') if not l.startswith('#'))))")
 SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
+CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate solver-study stability-suite report clean-report clean-all
 .DELETE_ON_ERROR:
 
-all: eos-check shots report
+all: eos-check shots calibrate report
 
 md: $(DATA)
 train: $(EOS)
@@ -83,7 +102,35 @@ $(RUN)/shots/%/summary.json: $(RUN)/shots/scenes/.stamp $(BIN)/sph-taylor
 $(SHOTS): $(SHOT_SUMMARIES) $(ROOT)/pipelines/scripts/collect_shots.py
 	@$(PYTHON) $(ROOT)/pipelines/scripts/collect_shots.py --table $(TABLE) --shots $(RUN)/shots --out $@
 
-report: $(CHECK) $(SHOTS)
+# A_I (and whatever else CAL_PARAMS names) against all nine shots; two held out of the choice.
+calibrate: $(CAL)
+$(CAL): $(EOS) $(TABLE) $(SOLVER_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/calibrate.py $(ROOT)/pipelines/scripts/sweep.py
+	@mkdir -p $(@D)
+	@echo "== calibrate: $(CAL_PARAMS), held out $(CAL_HOLDOUT), spacing $(CAL_SPACING) m (log: $(@D)/calibrate.log)"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/calibrate.py --table $(TABLE) --template $(SOLVER_TEMPLATE) --eos $(EOS) \
+	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacing $(CAL_SPACING) $(foreach p,$(CAL_PARAMS),--param $(p)) \
+	  --hold-out $(CAL_HOLDOUT) --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== calibrate FAILED: see $(@D)/calibrate.log"; exit 1; }
+
+# Not part of `all` (hours on 2 cores); the report shows its result when it exists, else the
+# shipped one (bench/results/solver_study/).
+solver-study: $(RUN)/solver-study/study.csv
+$(RUN)/solver-study/study.csv: $(STUDY_EOS) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/solver_study.py
+	@mkdir -p $(@D)
+	@echo "== solver-study: log $(@D)/study.log"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/solver_study.py --template $(ROOT)/solver/scenes/taylor_92.6_coarse.json \
+	  --eos $(STUDY_EOS) --sph-taylor $(BIN)/sph-taylor --out $(@D) --skip "$(STUDY_SKIP)" --jobs $(NPROC) 2>&1 | tee $(@D)/study.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== solver-study FAILED: see $(@D)/study.log"; exit 1; }
+
+stability-suite: $(RUN)/stability/suite.md
+$(RUN)/stability/suite.md: $(STUDY_EOS) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/stability_suite.py
+	@mkdir -p $(@D)
+	@echo "== stability-suite: log $(@D)/suite.log"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/stability_suite.py --template $(ROOT)/solver/scenes/taylor_92.6_coarse.json \
+	  --eos $(STUDY_EOS) --sph-taylor $(BIN)/sph-taylor --out $(@D) --jobs $(NPROC) 2>&1 | tee $(@D)/suite.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== stability-suite FAILED: see $(@D)/suite.log"; exit 1; }
+
+report: $(CHECK) $(SHOTS) $(CAL)
 	@mkdir -p $(RUN)/report
 	@$(PYTHON) $(ROOT)/pipelines/scripts/report.py --run $(RUN) --preset $(PRESET) --out $(RUN)/report
 	@echo "== report: $(RUN)/report/index.md"

@@ -134,6 +134,41 @@ def main():
         ax.set_xlabel("radius of the outermost particle centre (mm)"); ax.set_ylabel("height (mm)"); ax.legend(fontsize=6, title="m/s")
         fig.tight_layout(); fig.savefig(os.path.join(a.out, "profiles.png"), dpi=120); plt.close(fig)
         md.append("![rod profiles](profiles.png)\n")
+    import shutil
+    cal = os.path.join(a.run, "calibration")
+    if os.path.exists(os.path.join(cal, "best.json")):
+        b = json.load(open(os.path.join(cal, "best.json")))
+        md.append("## Calibration\n")
+        md.append("Objective: %s; held out of the choice: %s m/s; spacing %g m.\n" % (
+            b["objective"], ", ".join("%g" % v for v in b["held_out_velocities_m_s"]), b["spacing_m"]))
+        md.append(open(os.path.join(cal, "calibration.md")).read())
+        moved = ", ".join("%s %g -> %g" % (k, b["table1_values"][k], v) for k, v in b["parameters"].items())
+        ho = b["held_out_shots"]
+        md.append("\nChosen: %s. Fit shots: mean |error| L %.2f%%, D %.2f%%; held-out shots: L %.2f%%, D %.2f%%; all nine: "
+                  "L %.2f%% (max %.2f%%), D %.2f%% (max %.2f%%). The article's model: 3.03%% (5.22%%), 2.24%% (5.29%%).\n" % (
+                      moved, 100 * b["fit_shots"]["mean_abs_err_L"], 100 * b["fit_shots"]["mean_abs_err_D"],
+                      100 * ho["mean_abs_err_L"] if ho else float("nan"), 100 * ho["mean_abs_err_D"] if ho else float("nan"),
+                      100 * b["all_shots"]["mean_abs_err_L"], 100 * b["all_shots"]["max_abs_err_L"],
+                      100 * b["all_shots"]["mean_abs_err_D"], 100 * b["all_shots"]["max_abs_err_D"]))
+        if os.path.exists(os.path.join(cal, "calibration.png")):
+            shutil.copy(os.path.join(cal, "calibration.png"), os.path.join(a.out, "calibration.png"))
+            md.append("![calibration sweep](calibration.png)\n")
+    for title, sub_run, shipped, name in (
+            ("Solver: error against run time", "solver-study", "solver_study", "study"),
+            ("Solver: stability suite", "stability", "stability_suite", "suite")):
+        d = os.path.join(a.run, sub_run)
+        src = "this run (`%s/`)" % sub_run
+        if not os.path.exists(os.path.join(d, name + ".md")):
+            d = os.path.join(root, "bench", "results", shipped)
+            src = "the measurement shipped in `bench/results/%s/` (not re-run here; `make %s` re-runs it)" % (
+                shipped, "solver-study" if name == "study" else "stability-suite")
+        if os.path.exists(os.path.join(d, name + ".md")):
+            md.append("## %s\n" % title)
+            md.append("From %s.\n" % src)
+            md.append(open(os.path.join(d, name + ".md")).read())
+            if os.path.exists(os.path.join(d, name + ".png")):
+                shutil.copy(os.path.join(d, name + ".png"), os.path.join(a.out, name + ".png"))
+                md.append("![%s](%s.png)\n" % (title, name))
     with open(os.path.join(a.out, "index.md"), "w") as o:
         o.write("\n".join(md) + "\n")
     return 0

@@ -18,6 +18,7 @@ def main():
     ap.add_argument("--cfl", default="0.01,0.03,0.1,0.2,0.3")
     ap.add_argument("--integrators", default="euler,leapfrog")
     ap.add_argument("--reference", default="euler:0.01:4e-4", help="INTEGRATOR:CFL:SPACING of the reference run")
+    ap.add_argument("--reference-summary", help="summary.json of a reference run made elsewhere (then it is not run here)")
     ap.add_argument("--skip", default="", help="INTEGRATOR:CFL:SPACING runs left out (cost), comma separated")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
@@ -25,7 +26,7 @@ def main():
     skip = {tuple(s.split(":")) for s in a.skip.split(",") if s}
     grid = [(i, c, h) for h in a.spacing.split(",") for i in a.integrators.split(",") for c in a.cfl.split(",")]
     ref = tuple(a.reference.split(":"))
-    if ref not in grid:
+    if ref not in grid and not a.reference_summary:
         grid.append(ref)
     grid = [g for g in grid if g not in skip or g == ref]
     os.makedirs(os.path.join(a.out, "scenes"), exist_ok=True)
@@ -45,7 +46,7 @@ def main():
         runs.append((p, os.path.join(a.out, "runs", name)))
     results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)
     by = dict(zip(grid, [results[o] for _, o in runs]))
-    r = by[ref]
+    r = json.load(open(a.reference_summary)) if a.reference_summary and os.path.exists(a.reference_summary) else by.get(ref)
     if r is None:
         print("solver-study: the reference run failed; no errors can be computed", file=sys.stderr)
         return 1

@@ -119,6 +119,8 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       {"radial_strain", 0.5 * ((Df / sc.diameter) * (Df / sc.diameter) - 1)},  // article eq. (41)
       {"peak_radial_strain_rate_face_per_s", sim.peak_face_strain_rate()},
       {"peak_temperature_K", std::max(peak_T, d.max_temperature)},
+      {"final_min_density_kg_m3", d.min_density},
+      {"final_max_temperature_K", d.max_temperature},
       {"stop_time_s", sim.time()},
       {"steps", sim.steps()},
       {"particles", p.n},

@@ -27,15 +27,20 @@ struct Particles {
 };
 
 // What a neighbour contributes to the SPH sums, packed per particle so the pair loop reads one
-// contiguous record instead of 20 separate arrays.
-struct alignas(64) PairData {
+// contiguous record instead of 20 separate arrays. T is the stress sigma, or sigma A with the
+// consistent gradient correction (sph/rates.hpp): NT = 6 stores a symmetric T (xx xy xz yy yz zz;
+// 128 bytes, two cache lines), NT = 9 a general one, row-major (192 bytes).
+template <int NT>
+struct alignas(64) PairRecord {
   double x, y, z, vx, vy, vz, rho, P, c, inv_rho;
-  double T[9];  // sigma A: stress times the particle's gradient correction (sph/rates.hpp), row-major
+  double T[NT];
 };
+using PairData = PairRecord<6>;
 
 // Rates from the SPH sums (MODEL.md 32, 33, 36, 37), and the sums' scratch space.
 struct Rates {
-  std::vector<PairData> pair_data;
+  std::vector<PairRecord<6>> pair_data;
+  std::vector<PairRecord<9>> pair_data_full;  // consistent correction only
   Vec3Field dv;   // m/s^2
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)

@@ -9,25 +9,33 @@ namespace annsph::sph {
 namespace {
 
 // Packs what a neighbour contributes into one record per particle; positions at x + shift v.
-void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, std::vector<PairData>& pd) {
+// row-major component k of T in a record of NT values
+template <int NT>
+constexpr int slot(int k) {
+  constexpr int sym[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
+  return NT == 9 ? k : sym[k];
+}
+
+template <int NT>
+void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, std::vector<PairRecord<NT>>& pd) {
   const std::size_t n = p.n;
   pd.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    PairData& d = pd[i];
+    PairRecord<NT>& d = pd[i];
     d.x = p.x[0][i] + shift * p.v[0][i], d.y = p.x[1][i] + shift * p.v[1][i], d.z = p.x[2][i] + shift * p.v[2][i];
     d.vx = p.v[0][i], d.vy = p.v[1][i], d.vz = p.v[2][i];
     d.rho = p.rho[i], d.P = p.P[i], d.c = p.c[i], d.inv_rho = 1.0 / p.rho[i];
     double sig[9];
     for (int k = 0; k < 9; ++k) sig[k] = (deviatoric ? p.S[k][i] : 0.0) - (k % 4 == 0 ? p.P[i] : 0.0);
-    if (!A) {
-      for (int k = 0; k < 9; ++k) d.T[k] = sig[k];
-      continue;
-    }
+    if constexpr (NT == 6) {
+      for (int k = 0; k < 9; ++k) d.T[slot<6>(k)] = sig[k];
+    } else {
     const Tensor& a = *A;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         d.T[3 * r + c] = sig[3 * r] * a[c][i] + sig[3 * r + 1] * a[3 + c][i] + sig[3 * r + 2] * a[6 + c][i];
+    }
   }
 }
 
@@ -51,25 +59,27 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // without branches (pairs beyond 2h get f = 0) and with scalar accumulators so that it
 // vectorises (gathers over the neighbour records); the summation order per particle is fixed by
 // its neighbour list, so the result does not depend on the thread count.
-template <bool Force, bool Kin>
-void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, Rates& out) {
+template <bool Force, bool Kin, int NT>
+void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const std::vector<PairRecord<NT>>& records,
+               Rates& out) {
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h;
   const double fs = 3.0 / (4.0 * kPi * h2 * h2 * h) * p.kernel_scale;  // (31) prefactor
-  const PairData* pd = out.pair_data.data();
+  const PairRecord<NT>* pd = records.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p.n; ++i) {
-    const PairData& a_ = pd[i];
+    const PairRecord<NT>& a_ = pd[i];
     const double xi = a_.x, yi = a_.y, zi = a_.z, vxi = a_.vx, vyi = a_.vy, vzi = a_.vz;
     const double ri = a_.rho, Pi = a_.P, ci = a_.c, inv_ri = a_.inv_rho;
-    const double T0 = a_.T[0], T1 = a_.T[1], T2 = a_.T[2], T3 = a_.T[3], T4 = a_.T[4], T5 = a_.T[5], T6 = a_.T[6],
-                 T7 = a_.T[7], T8 = a_.T[8];
+    const double T0 = a_.T[slot<NT>(0)], T1 = a_.T[slot<NT>(1)], T2 = a_.T[slot<NT>(2)], T3 = a_.T[slot<NT>(3)],
+                 T4 = a_.T[slot<NT>(4)], T5 = a_.T[slot<NT>(5)], T6 = a_.T[slot<NT>(6)], T7 = a_.T[slot<NT>(7)],
+                 T8 = a_.T[slot<NT>(8)];
     double drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
     double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
     double G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
     const std::uint32_t kb = nl.begin(i), ke = nl.end(i);
     const std::uint32_t* idx = nl.data();
     for (std::uint32_t k = kb; k < ke; ++k) {
-      const PairData& b_ = pd[idx[k]];
+      const PairRecord<NT>& b_ = pd[idx[k]];
       const double dx = xi - b_.x, dy = yi - b_.y, dz = zi - b_.z;
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double q = std::sqrt(r2) * inv_h;
@@ -87,9 +97,12 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       if constexpr (Force) {
         // (33) with the correction: (T_a + T_b) x_ab / (rho_a rho_b) - Theta x_ab, T = sigma A
         const double* Tb = b_.T;
-        const double t0 = (T0 + Tb[0]) * inv - Theta, t1 = (T1 + Tb[1]) * inv, t2 = (T2 + Tb[2]) * inv;
-        const double t3 = (T3 + Tb[3]) * inv, t4 = (T4 + Tb[4]) * inv - Theta, t5 = (T5 + Tb[5]) * inv;
-        const double t6 = (T6 + Tb[6]) * inv, t7 = (T7 + Tb[7]) * inv, t8 = (T8 + Tb[8]) * inv - Theta;
+        const double t0 = (T0 + Tb[slot<NT>(0)]) * inv - Theta, t1 = (T1 + Tb[slot<NT>(1)]) * inv,
+                     t2 = (T2 + Tb[slot<NT>(2)]) * inv;
+        const double t3 = (T3 + Tb[slot<NT>(3)]) * inv, t4 = (T4 + Tb[slot<NT>(4)]) * inv - Theta,
+                     t5 = (T5 + Tb[slot<NT>(5)]) * inv;
+        const double t6 = (T6 + Tb[slot<NT>(6)]) * inv, t7 = (T7 + Tb[slot<NT>(7)]) * inv,
+                     t8 = (T8 + Tb[slot<NT>(8)]) * inv - Theta;
         ax += mf * (t0 * dx + t1 * dy + t2 * dz);
         ay += mf * (t3 * dx + t4 * dy + t5 * dz);
         az += mf * (t6 * dx + t7 * dy + t8 * dz);
@@ -135,19 +148,29 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
 }  // namespace
 
 void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
-  pack(p, correction == Correction::consistent ? &out.A : nullptr, deviatoric, 0.0, out.pair_data);
-  pair_pass<true, true>(p, nl, correction, out);
+  if (correction == Correction::consistent) {
+    pack(p, &out.A, deviatoric, 0.0, out.pair_data_full);
+    pair_pass<true, true>(p, nl, correction, out.pair_data_full, out);
+  } else {
+    pack(p, nullptr, deviatoric, 0.0, out.pair_data);
+    pair_pass<true, true>(p, nl, correction, out.pair_data, out);
+  }
 }
 
 void compute_forces(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
-  pack(p, correction == Correction::consistent ? &out.A : nullptr, deviatoric, 0.0, out.pair_data);
-  pair_pass<true, false>(p, nl, correction, out);
+  if (correction == Correction::consistent) {
+    pack(p, &out.A, deviatoric, 0.0, out.pair_data_full);
+    pair_pass<true, false>(p, nl, correction, out.pair_data_full, out);
+  } else {
+    pack(p, nullptr, deviatoric, 0.0, out.pair_data);
+    pair_pass<true, false>(p, nl, correction, out.pair_data, out);
+  }
 }
 
 void compute_kinematics(const Particles& p, const NeighbourList& nl, Correction correction, double shift,
                         Rates& out) {
   pack(p, nullptr, false, shift, out.pair_data);
-  pair_pass<false, true>(p, nl, correction, out);
+  pair_pass<false, true>(p, nl, correction, out.pair_data, out);
 }
 
 }  // namespace annsph::sph

@@ -5,7 +5,8 @@ import csv, json, os, sys
 run = sys.argv[1]
 fail = []
 for f in ("report/index.md", "report/parity_training.png", "report/shots.png", "report/profiles.png",
-          "eos/Cu.EOS.ANNp", "eos/Cu.EOS.ANNp.json", "eos-check/summary.json", "shots/results.csv"):
+          "eos/Cu.EOS.ANNp", "eos/Cu.EOS.ANNp.json", "eos-check/summary.json", "shots/results.csv",
+          "calibration/best.json", "calibration/calibration.csv", "report/calibration.png"):
     if not os.path.exists(os.path.join(run, f)):
         fail.append("missing " + f)
 if not fail:
@@ -23,7 +24,10 @@ if not fail:
     if s["validation"]["P"]["mean"] > 0.02:
         fail.append("EOS validation mean error in P above 2 %")
     md = open(os.path.join(run, "report/index.md")).read()
-    for h in ("## ANN EOS errors", "## Taylor shots against Table A1", "## MD isotherms"):
+    b = json.load(open(os.path.join(run, "calibration/best.json")))
+    if b["parameters"].get("A_I") not in (2.0, 3.0, 4.0) or len(b["held_out_velocities_m_s"]) < 2:
+        fail.append("calibration: unexpected choice or fewer than two held-out shots: %s" % b)
+    for h in ("## ANN EOS errors", "## Taylor shots against Table A1", "## MD isotherms", "## Calibration"):
         if h not in md:
             fail.append("report lacks section " + h)
 print("\n".join(fail) if fail else "report complete")
