@@ -46,13 +46,11 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
-# Commit id for provenance records written by every stage.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ANNSPH_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ANNSPH_GIT_COMMIT)
-  set(ANNSPH_GIT_COMMIT "unknown")
-endif()
+# Commit id for provenance records written by every stage, refreshed on every build.
+add_custom_target(annsph_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/annsph_git_commit.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/annsph_git_commit.h)
 
 add_subdirectory(eos)
 add_subdirectory(md)

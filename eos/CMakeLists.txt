@@ -8,7 +8,8 @@ add_library(annsph_common STATIC
 target_include_directories(annsph_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HDF5_INCLUDE_DIRS})
 target_link_libraries(annsph_common PUBLIC annsph_flags nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
                       PRIVATE OpenSSL::Crypto)
-target_compile_definitions(annsph_common PRIVATE ANNSPH_GIT_COMMIT="${ANNSPH_GIT_COMMIT}")
+target_include_directories(annsph_common PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(annsph_common annsph_git_commit)
 
 add_library(annsph_eos STATIC
   src/ann_net.cpp src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/ann_eos.cpp src/inverse.cpp)

@@ -12,9 +12,7 @@
 
 #include "annsph/common/error.hpp"
 
-#ifndef ANNSPH_GIT_COMMIT
-#define ANNSPH_GIT_COMMIT "unknown"
-#endif
+#include "annsph_git_commit.h"  // generated at build time (cmake/git_commit.cmake)
 
 namespace annsph {
 

@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <cctype>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +24,16 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   fs::create_directories(fs::path(dir) / "snapshots");
   const std::string ts_path = (fs::path(dir) / "timeseries.csv").string();
+  if (resumed && fs::exists(ts_path)) {
+    // rows written after the checkpoint by the interrupted run would appear twice: drop them
+    std::ifstream in(ts_path);
+    std::string line, kept;
+    while (std::getline(in, line)) {
+      const bool header = !line.empty() && !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-');
+      if (header || std::strtod(line.c_str(), nullptr) <= sim.time()) kept += line + "\n";
+    }
+    write_text_atomically(ts_path, [&](std::ostream& o) { o << kept; });
+  }
   std::ofstream ts(ts_path, resumed ? std::ios::app : std::ios::trunc);
   if (!resumed)
     ts << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
@@ -31,7 +43,7 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
     std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
                   sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles()), d.max_von_mises,
                   d.max_temperature);
-    ts << b;
+    ts << b << std::flush;  // a killed run keeps its history up to the last row
   };
   const std::string ckpt = (fs::path(dir) / "checkpoint.h5").string();
   double next_snap = sc.snapshot_every > 0 ? sim.time() + sc.snapshot_every : 1e300;
