@@ -55,7 +55,9 @@ def main():
     for (i, c, h), s in by.items():
         row = {"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3}
         if s is None or s.get("end_reason", "").startswith("failed"):
-            row.update({"status": "failed"})
+            fj = os.path.join(a.out, "runs", "%s_cfl%s_h%s" % (i, c, h), "failure.json")
+            why = json.load(open(fj)) if os.path.exists(fj) else {}
+            row.update({"status": "stopped at step %s: %s" % (why.get("step", "?"), why.get("detail", "no summary"))})
         else:
             row.update({"particles": s["particles"], "steps": s["steps"], "wall_s": round(s["wall_time_s"], 1),
                         "threads": s.get("threads", 1), "L_mm": round(s["final_length_mm"], 4), "D_mm": round(s["final_diameter_mm"], 4),

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Stability suite of the solver (issue 6): stiff and extreme Taylor shots, each of which must
 either complete with sane results or stop with sph-taylor's diagnostic (failure.json). Sane:
-rod shorter than it started, density and temperature positive and finite, energy budget closed
+rod not longer than it started (1 % allowed for the ringing of an elastic rebound), density and temperature positive and finite, energy budget closed
 within /time/max_energy_error (sph-taylor stops otherwise), no particle through the anvil (ditto).
 Writes suite.csv and suite.md into --out; exits 1 if a case neither completed sanely nor stopped
 with a diagnostic."""
@@ -66,7 +66,8 @@ def main():
         row = {"case": name, "expected": expect}
         if os.path.exists(sm):
             r = json.load(open(sm))
-            sane = (r["final_length_mm"] < r["initial_length_mm"] and r["final_min_density_kg_m3"] > 0
+            # a rod that rebounds elastically still rings axially: allow 1 % above L0
+            sane = (r["final_length_mm"] < 1.01 * r["initial_length_mm"] and r["final_min_density_kg_m3"] > 0
                     and math.isfinite(r["peak_temperature_K"]) and r["peak_temperature_K"] > 0
                     and abs(r["energy_error"]) <= s["time"].get("max_energy_error", 0.1))
             if s["time"].get("end_time_s", 1) < 1e-6:

@@ -1,19 +1,22 @@
 #!/usr/bin/python3
 """Runs many sph-taylor scenes side by side (a pool of JOBS single-threaded runs) and skips the
-ones already done: a run counts as done when its summary.json exists and records the same scene.
+ones already done: a run counts as done when its summary.json (or failure.json, for a run that
+stopped with a diagnostic) records the same scene.
 Used by solver_study.py and calibrate.py; a failed run is reported with its command and log and
 makes the sweep fail after the others have finished (their results are kept)."""
 import json, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
 
 def done(scene_path, out_dir):
-    p = os.path.join(out_dir, "summary.json")
-    if not os.path.exists(p):
-        return False
-    try:
-        return json.load(open(p))["scene"] == json.load(open(scene_path))
-    except (ValueError, KeyError):
-        return False
+    """True if the run finished, or stopped with a diagnostic, for this very scene."""
+    for name in ("summary.json", "failure.json"):
+        p = os.path.join(out_dir, name)
+        try:
+            if os.path.exists(p) and json.load(open(p))["scene"] == json.load(open(scene_path)):
+                return True
+        except (ValueError, KeyError):
+            pass
+    return False
 
 def run_all(sph_taylor, runs, jobs, threads=1, quiet=False):
     """runs: list of (scene_path, out_dir). Returns {out_dir: summary dict or None on failure}."""
