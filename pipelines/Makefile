@@ -42,7 +42,12 @@ CAL_PARAMS_default := A_I=1,2,3,4,5,6
 CAL_PARAMS_paper   := A_I=1,2,3,4,5,6
 CAL_PARAMS  ?= $(CAL_PARAMS_$(PRESET))
 CAL_HOLDOUT ?= 48.5,87.0
-CAL_SPACING ?= $(SPACING)
+# 54 runs: at the default's 0.57 mm they would take ~27 min on 2 cores, so the default calibrates at
+# 0.8 mm (face diameter ~2 % above the converged one there: bench/results/solver_study/study.md)
+CAL_SPACING_quick   := $(SPACING_quick)
+CAL_SPACING_default := 8.0e-4
+CAL_SPACING_paper   := $(SPACING_paper)
+CAL_SPACING ?= $(CAL_SPACING_$(PRESET))
 # solver study and stability suite run on the shipped EOS unless told otherwise
 STUDY_EOS ?= $(ROOT)/pipelines/eos/Cu.EOS.ANNp
 STUDY_SKIP ?= euler:0.01:5.7e-4,leapfrog:0.01:5.7e-4,leapfrog:0.01:4e-4,leapfrog:0.03:4e-4,euler:0.03:4e-4

@@ -19,8 +19,9 @@ def main():
     ap.add_argument("--integrators", default="euler,leapfrog")
     ap.add_argument("--reference", default="euler:0.01:4e-4", help="INTEGRATOR:CFL:SPACING of the reference run")
     ap.add_argument("--reference-summary", help="summary.json of a reference run made elsewhere (then it is not run here)")
-    ap.add_argument("--skip", default="", help="INTEGRATOR:CFL:SPACING runs left out (cost), comma separated")
+    ap.add_argument("--skip", default="", help="INTEGRATOR:CFL:SPACING runs left out (listed as not run), comma separated")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--no-run", action="store_true", help="only tabulate the runs that exist; list the others as not run")
     a = ap.parse_args()
     tmpl = json.load(open(a.template))
     skip = {tuple(s.split(":")) for s in a.skip.split(",") if s}
@@ -44,7 +45,17 @@ def main():
         if not os.path.exists(p) or json.load(open(p)) != s:
             sweep.write_json_atomic(s, p)
         runs.append((p, os.path.join(a.out, "runs", name)))
-    results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)
+    if a.no_run:
+        results = {o: (json.load(open(os.path.join(o, "summary.json"))) if os.path.exists(os.path.join(o, "summary.json")) else None)
+                   for _, o in runs}
+        missing = [(g, o) for g, (_, o) in zip(grid, runs) if results[o] is None and not os.path.exists(os.path.join(o, "failure.json"))]
+        for g, _ in missing:
+            skip.add(g)
+        grid = [g for g in grid if g not in {m for m, _ in missing}]
+        runs = [(s, o) for s, o in runs if o not in {o for _, o in missing}]
+        ok = True
+    else:
+        results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)
     by = dict(zip(grid, [results[o] for _, o in runs]))
     r = json.load(open(a.reference_summary)) if a.reference_summary and os.path.exists(a.reference_summary) else by.get(ref)
     if r is None:
@@ -65,7 +76,7 @@ def main():
                         "peak_T_K": round(s["peak_temperature_K"], 1), "status": s["end_reason"]})
         rows.append(row)
     for (i, c, h) in sorted(skip):
-        rows.append({"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3, "status": "not run (cost)"})
+        rows.append({"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3, "status": "not run"})
     rows.sort(key=lambda x: (-x["spacing_mm"], x["integrator"], x["cfl"]))
     keys = ["integrator", "cfl", "spacing_mm", "particles", "steps", "wall_s", "threads", "L_mm", "D_mm", "err_L", "err_D",
             "peak_T_K", "status"]
