@@ -47,7 +47,7 @@ class Simulation {
   const sph::RodGauge& gauge() const { return gauge_; }
   void set_gauge(const sph::RodGauge& g) { gauge_ = g; }
 
-  // Advances one step; returns a Failure if the state went bad (nothing is advanced then).
+  // Advances one step; returns a Failure if the new state is bad (the caller keeps the last checkpoint).
   std::optional<Failure> step();
   double time() const { return t_; }
   long steps() const { return steps_; }
