@@ -8,6 +8,7 @@ Lengths mm, errors (model - experiment)/experiment."""
 import argparse, csv, itertools, json, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep
+from make_scenes import shot_scene, table_rows
 
 TABLE1 = {"A_I": 3.0, "k_A": 5.0, "V_I_m_s": 2.0, "Ys0_Pa": 30e6}  # the article's values (MODEL.md 5)
 
@@ -33,7 +34,7 @@ def main():
             ap.error("--param %s: not a calibratable parameter (expected one of %s)" % (k, ", ".join(TABLE1)))
         names.append(k)
         values.append([float(x) for x in v.split(",")])
-    rows = [r for r in csv.DictReader(l for l in open(a.table) if not l.startswith("#"))]
+    rows = table_rows(a.table)
     held = {float(v) for v in a.hold_out.split(",") if v}
     if not held <= {float(r["velocity_m_s"]) for r in rows}:
         ap.error("--hold-out %s: not all are Table A1 velocities" % a.hold_out)
@@ -44,11 +45,8 @@ def main():
     for vals in sets:
         tag = "_".join("%s%g" % (n, v) for n, v in zip(names, vals))
         for r in rows:
-            s = json.loads(json.dumps(tmpl))
+            s = shot_scene(tmpl, r, a.eos)
             s["description"] = "calibration %s: Table A1 shot at %s m/s" % (tag, r["velocity_m_s"])
-            s["impact_velocity_m_s"] = float(r["velocity_m_s"])
-            s["rod"] = {"length_m": float(r["L0_exp_mm"]) / 1e3, "diameter_m": float(r["D0_exp_mm"]) / 1e3}
-            s["eos"] = {"type": "ann", "file": os.path.abspath(a.eos), "policy": "clamp"}
             sweep.set_key(s, "particles.spacing_m", a.spacing)
             for n, v in zip(names, vals):
                 sweep.set_key(s, "material.dislocation." + n, v)

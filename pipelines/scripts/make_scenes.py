@@ -3,6 +3,20 @@
 from a template scene, setting the impact velocity and the experiment's initial length and
 diameter. Prints the scene names, one per line (for Make)."""
 import argparse, csv, json, os, sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep
+
+def table_rows(path):
+    return [r for r in csv.DictReader(l for l in open(path) if not l.startswith("#"))]
+
+def shot_scene(tmpl, r, eos):
+    """The template scene set to Table A1 row r: impact velocity, initial length and diameter, EOS file."""
+    s = json.loads(json.dumps(tmpl))
+    s["description"] = "Table A1 shot at %s m/s" % r["velocity_m_s"]
+    s["impact_velocity_m_s"] = float(r["velocity_m_s"])
+    s["rod"] = {"length_m": float(r["L0_exp_mm"]) / 1e3, "diameter_m": float(r["D0_exp_mm"]) / 1e3}
+    s["eos"] = {"type": "ann", "file": os.path.abspath(eos), "policy": s.get("eos", {}).get("policy", "clamp")}
+    return s
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
@@ -14,23 +28,14 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="extra KEY=JSON, e.g. material.dislocation.A_I=4")
     a = ap.parse_args()
     tmpl = json.load(open(a.template))
-    rows = [r for r in csv.DictReader(l for l in open(a.table) if not l.startswith("#"))]
     os.makedirs(a.out, exist_ok=True)
-    for r in rows:
-        s = json.loads(json.dumps(tmpl))
-        s["description"] = "Table A1 shot at %s m/s" % r["velocity_m_s"]
-        s["impact_velocity_m_s"] = float(r["velocity_m_s"])
-        s["rod"] = {"length_m": float(r["L0_exp_mm"]) / 1e3, "diameter_m": float(r["D0_exp_mm"]) / 1e3}
-        s["eos"] = {"type": "ann", "file": os.path.abspath(a.eos), "policy": s.get("eos", {}).get("policy", "clamp")}
+    for r in table_rows(a.table):
+        s = shot_scene(tmpl, r, a.eos)
         if a.spacing:
-            s.setdefault("particles", {})["spacing_m"] = a.spacing
+            sweep.set_key(s, "particles.spacing_m", a.spacing)
         for kv in a.set:
             k, v = kv.split("=", 1)
-            node = s
-            keys = k.split(".")
-            for key in keys[:-1]:
-                node = node.setdefault(key, {})
-            node[keys[-1]] = json.loads(v)
+            sweep.set_key(s, k, json.loads(v))
         s.setdefault("output", {})["progress_every_s"] = 60
         name = "v%s" % r["velocity_m_s"]
         json.dump(s, open(os.path.join(a.out, name + ".json"), "w"), indent=2)

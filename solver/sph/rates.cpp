@@ -63,7 +63,7 @@ template <bool Force, bool Kin, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const std::vector<PairRecord<NT>>& records,
                Rates& out) {
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h;
-  const double fs = 3.0 / (4.0 * kPi * h2 * h2 * h) * p.kernel_scale;  // (31) prefactor
+  const double fs = kernel_f_prefactor(h) * p.kernel_scale;
   const PairRecord<NT>* pd = records.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < p.n; ++i) {
@@ -82,10 +82,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const PairRecord<NT>& b_ = pd[idx[k]];
       const double dx = xi - b_.x, dy = yi - b_.y, dz = zi - b_.z;
       const double r2 = dx * dx + dy * dy + dz * dz;
-      const double q = std::sqrt(r2) * inv_h;
-      const double w2 = 2 - q;
-      // (31), branch-free: zero beyond 2h
-      const double f = r2 >= rmax2 ? 0.0 : (q <= 1 ? fs * (3 * q - 4) : -fs * w2 * w2 / q);
+      const double f = r2 >= rmax2 ? 0.0 : fs * kernel_f_shape(std::sqrt(r2) * inv_h);  // (31)
       const double dvx = vxi - b_.vx, dvy = vyi - b_.vy, dvz = vzi - b_.vz;
       const double vx = dvx * dx + dvy * dy + dvz * dz;
       const double rj = b_.rho;
@@ -145,26 +142,27 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   }
 }
 
-}  // namespace
 
-void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
+// The forces (and, with Kin, the kinematic sums in the same pass), on the record the correction needs.
+template <bool Kin>
+void force_pass(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
   if (correction == Correction::consistent) {
     pack(p, &out.A, deviatoric, 0.0, out.pair_data_full);
-    pair_pass<true, true>(p, nl, correction, out.pair_data_full, out);
+    pair_pass<true, Kin>(p, nl, correction, out.pair_data_full, out);
   } else {
     pack(p, nullptr, deviatoric, 0.0, out.pair_data);
-    pair_pass<true, true>(p, nl, correction, out.pair_data, out);
+    pair_pass<true, Kin>(p, nl, correction, out.pair_data, out);
   }
 }
 
+}  // namespace
+
+void compute_rates(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
+  force_pass<true>(p, nl, deviatoric, correction, out);
+}
+
 void compute_forces(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
-  if (correction == Correction::consistent) {
-    pack(p, &out.A, deviatoric, 0.0, out.pair_data_full);
-    pair_pass<true, false>(p, nl, correction, out.pair_data_full, out);
-  } else {
-    pack(p, nullptr, deviatoric, 0.0, out.pair_data);
-    pair_pass<true, false>(p, nl, correction, out.pair_data, out);
-  }
+  force_pass<false>(p, nl, deviatoric, correction, out);
 }
 
 void compute_kinematics(const Particles& p, const NeighbourList& nl, Correction correction, double shift,
