@@ -11,6 +11,9 @@
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
 # MPIRUN prefixes md-isotherms, e.g. MPIRUN="mpirun --allow-run-as-root -np 2".
+# SOLVER_MPIRUN prefixes each shot's sph-taylor: empty for quick and default (the shots run side by side,
+# one core each), $(MPIRUN) for paper (one shot across all ranks; e.g. SOLVER_MPIRUN="mpirun -np 64" on a
+# cluster, with `make -j1` or as many shots in parallel as the allocation holds).
 
 PRESET ?= default
 ROOT   := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
@@ -36,6 +39,8 @@ SPACING_default := 5.7e-4
 SPACING_paper   := 4.0e-4
 SPACING ?= $(SPACING_$(PRESET))
 SHOT_THREADS ?= 1
+SOLVER_MPIRUN_paper := $(MPIRUN)
+SOLVER_MPIRUN ?= $(SOLVER_MPIRUN_$(PRESET))
 # calibration (calibrate.py): parameters swept, held-out shots, resolution
 CAL_PARAMS_quick   := A_I=2,3,4
 CAL_PARAMS_default := A_I=1,2,3,4,5,6
@@ -100,7 +105,7 @@ $(RUN)/shots/scenes/.stamp: $(EOS) $(TABLE) $(SOLVER_TEMPLATE) $(ROOT)/pipelines
 $(RUN)/shots/%/summary.json: $(RUN)/shots/scenes/.stamp $(BIN)/sph-taylor
 	@mkdir -p $(@D)
 	@echo "== shot $*: log $(@D)/run.log"
-	@OMP_NUM_THREADS=$(SHOT_THREADS) $(BIN)/sph-taylor --scene $(RUN)/shots/scenes/$*.json --out $(@D) > $(@D)/run.log 2>&1 \
+	@OMP_NUM_THREADS=$(SHOT_THREADS) $(SOLVER_MPIRUN) $(BIN)/sph-taylor --scene $(RUN)/shots/scenes/$*.json --out $(@D) > $(@D)/run.log 2>&1 \
 	  || { echo "== shot $* FAILED: sph-taylor --scene $(RUN)/shots/scenes/$*.json --out $(@D); see $(@D)/run.log"; tail -5 $(@D)/run.log; exit 1; }
 	@tail -1 $(@D)/run.log
 

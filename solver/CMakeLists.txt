@@ -1,17 +1,19 @@
 # solver: SPH Taylor impact. sph/ (kernel, neighbours, sums, rod), material/ (EOS adapters,
-# elastic, j2, dislocation/), scene/ (JSON), run/ (step and shot), io/ (outputs).
+# elastic, j2, dislocation/), parallel/ (MPI slabs and halos), scene/ (JSON), run/ (step and shot), io/ (outputs).
+find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   sph/particles.cpp sph/kernel_normalisation.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
   material/material.cpp material/elastic.cpp material/j2.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
+  parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp
   scene/scene.cpp run/simulation.cpp run/shot_runner.cpp io/snapshot_xyz.cpp io/checkpoint.cpp)
 # The pair sums vectorise only if GCC may reorder their additions and drop errno from sqrt; the
 # order is still fixed at compile time, so results stay deterministic and thread-independent.
 set_source_files_properties(sph/rates.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(annsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(annsph_solver PUBLIC annsph_eos OpenMP::OpenMP_CXX)
+target_link_libraries(annsph_solver PUBLIC annsph_eos OpenMP::OpenMP_CXX MPI::MPI_CXX)
 
 add_executable(sph-taylor tools/sph_taylor.cpp)
 target_link_libraries(sph-taylor PRIVATE annsph_solver CLI11::CLI11)

@@ -38,6 +38,13 @@ def main():
         import csv
         w = [float(r["wall_s"]) for r in csv.DictReader(l for l in open(shots_csv) if not l.startswith("#"))]
         times.append("shots %.0f s summed over %d runs" % (sum(w), len(w)))
+    import glob
+    cal_runs = glob.glob(os.path.join(a.run, "calibration", "*", "*", "summary.json"))
+    if cal_runs:
+        w = [json.load(open(p)).get("wall_time_s", 0) for p in cal_runs]
+        times.append("calibration %.0f s summed over %d runs" % (sum(w), len(w)))
+    if times:
+        times[-1] += " (shots and calibration runs are single-threaded, as many side by side as `make -j` allows)"
     if times:
         md.append("Stage run times: " + ", ".join(times) + ".\n")
     data = os.path.join(a.run, "md", "isotherms.h5")
@@ -165,10 +172,12 @@ def main():
         if os.path.exists(os.path.join(d, name + ".md")):
             md.append("## %s\n" % title)
             md.append("From %s.\n" % src)
-            md.append(open(os.path.join(d, name + ".md")).read())
+            text = open(os.path.join(d, name + ".md")).read()
+            md.append(text)
             if os.path.exists(os.path.join(d, name + ".png")):
                 shutil.copy(os.path.join(d, name + ".png"), os.path.join(a.out, name + ".png"))
-                md.append("![%s](%s.png)\n" % (title, name))
+                if "(%s.png)" % name not in text:  # a hand-annotated md may place the figure itself
+                    md.append("![%s](%s.png)\n" % (title, name))
     with open(os.path.join(a.out, "index.md"), "w") as o:
         o.write("\n".join(md) + "\n")
     return 0

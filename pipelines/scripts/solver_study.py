@@ -10,9 +10,9 @@ import sweep
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--template", required=True, help="scene of the 92.6 m/s shot")
-    ap.add_argument("--eos", required=True)
-    ap.add_argument("--sph-taylor", required=True)
+    ap.add_argument("--template", help="scene of the 92.6 m/s shot")
+    ap.add_argument("--eos")
+    ap.add_argument("--sph-taylor")
     ap.add_argument("--out", required=True)
     ap.add_argument("--spacing", default="8e-4,5.7e-4,4e-4", help="particle spacings (m), comma separated")
     ap.add_argument("--cfl", default="0.01,0.03,0.1,0.2,0.3")
@@ -22,7 +22,14 @@ def main():
     ap.add_argument("--skip", default="", help="INTEGRATOR:CFL:SPACING runs left out (listed as not run), comma separated")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--no-run", action="store_true", help="only tabulate the runs that exist; list the others as not run")
+    ap.add_argument("--from-csv", help="re-tabulate an earlier study.csv against --reference-summary (nothing is run)")
+    ap.add_argument("--add-summary", action="append", default=[],
+                    help="with --from-csv: INTEGRATOR:CFL:SPACING=summary.json of a run made elsewhere, added or replaced")
     a = ap.parse_args()
+    if a.from_csv:
+        return rebase(a)
+    if not (a.template and a.eos and a.sph_taylor):
+        ap.error("--template, --eos and --sph-taylor are required unless --from-csv")
     tmpl = json.load(open(a.template))
     skip = {tuple(s.split(":")) for s in a.skip.split(",") if s}
     grid = [(i, c, h) for h in a.spacing.split(",") for i in a.integrators.split(",") for c in a.cfl.split(",")]
@@ -70,13 +77,52 @@ def main():
             why = json.load(open(fj)) if os.path.exists(fj) else {}
             row.update({"status": "stopped at step %s: %s" % (why.get("step", "?"), why.get("detail", "no summary"))})
         else:
-            row.update({"particles": s["particles"], "steps": s["steps"], "wall_s": round(s["wall_time_s"], 1),
-                        "threads": s.get("threads", 1), "L_mm": round(s["final_length_mm"], 4), "D_mm": round(s["final_diameter_mm"], 4),
-                        "err_L": (s["final_length_mm"] - Lr) / Lr, "err_D": (s["final_diameter_mm"] - Dr) / Dr,
-                        "peak_T_K": round(s["peak_temperature_K"], 1), "status": s["end_reason"]})
+            row = summary_row(i, c, h, s, Lr, Dr)
         rows.append(row)
     for (i, c, h) in sorted(skip):
         rows.append({"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3, "status": "not run"})
+    write_outputs(a, rows, Lr, Dr)
+
+def summary_row(i, c, h, s, Lr, Dr):
+    return {"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3, "particles": s["particles"], "steps": s["steps"],
+            "wall_s": round(s["wall_time_s"], 1), "threads": s.get("threads", 1) * s.get("ranks", 1),
+            "L_mm": round(s["final_length_mm"], 4), "D_mm": round(s["final_diameter_mm"], 4),
+            "err_L": (s["final_length_mm"] - Lr) / Lr, "err_D": (s["final_diameter_mm"] - Dr) / Dr,
+            "peak_T_K": round(s["peak_temperature_K"], 1), "status": s["end_reason"]}
+
+def rebase(a):
+    """The rows of an earlier study against a new reference run (e.g. the literal article-setting run)."""
+    if not a.reference_summary:
+        print("solver-study: --from-csv needs --reference-summary", file=sys.stderr)
+        return 2
+    r = json.load(open(a.reference_summary))
+    Lr, Dr = r["final_length_mm"], r["final_diameter_mm"]
+    rows = []
+    with open(a.from_csv) as f:
+        for x in csv.DictReader(l for l in f if not l.startswith("#")):
+            for k in ("cfl", "spacing_mm"):
+                x[k] = float(x[k])
+            if x.get("L_mm"):
+                for k in ("particles", "steps", "threads"):
+                    x[k] = int(float(x[k]))
+                for k in ("wall_s", "L_mm", "D_mm", "peak_T_K"):
+                    x[k] = float(x[k])
+                x["err_L"], x["err_D"] = (x["L_mm"] - Lr) / Lr, (x["D_mm"] - Dr) / Dr
+            else:
+                for k in ("particles", "steps", "wall_s", "threads", "L_mm", "D_mm", "err_L", "err_D", "peak_T_K"):
+                    x.pop(k, None)
+            rows.append(x)
+    for spec in a.add_summary:
+        key, path = spec.split("=", 1)
+        i, c, h = key.split(":")
+        new = summary_row(i, c, h, json.load(open(path)), Lr, Dr)
+        rows = [x for x in rows if (x["integrator"], x["cfl"], x["spacing_mm"]) != (new["integrator"], new["cfl"], new["spacing_mm"])]
+        rows.append(new)
+    os.makedirs(a.out, exist_ok=True)
+    write_outputs(a, rows, Lr, Dr)
+    return 0
+
+def write_outputs(a, rows, Lr, Dr):
     rows.sort(key=lambda x: (-x["spacing_mm"], x["integrator"], x["cfl"]))
     keys = ["integrator", "cfl", "spacing_mm", "particles", "steps", "wall_s", "threads", "L_mm", "D_mm", "err_L", "err_D",
             "peak_T_K", "status"]
@@ -93,8 +139,9 @@ def main():
         f.write("| integrator | CFL | h (mm) | steps | wall (s, 1 thread) | L (mm) | D (mm) | err L | err D | outcome |\n|---|---|---|---|---|---|---|---|---|---|\n")
         for x in rows:
             if "err_L" in x:
-                f.write("| %s | %g | %.2f | %d | %.0f | %.3f | %.3f | %+.2f%% | %+.2f%% | %s |\n" % (
-                    x["integrator"], x["cfl"], x["spacing_mm"], x["steps"], x["wall_s"], x["L_mm"], x["D_mm"],
+                wall = "%.0f" % x["wall_s"] + (" (%d cores)" % x["threads"] if x.get("threads", 1) > 1 else "")
+                f.write("| %s | %g | %.2f | %d | %s | %.3f | %.3f | %+.2f%% | %+.2f%% | %s |\n" % (
+                    x["integrator"], x["cfl"], x["spacing_mm"], x["steps"], wall, x["L_mm"], x["D_mm"],
                     100 * x["err_L"], 100 * x["err_D"], x["status"]))
             else:
                 f.write("| %s | %g | %.2f | | | | | | | %s |\n" % (x["integrator"], x["cfl"], x["spacing_mm"], x["status"]))

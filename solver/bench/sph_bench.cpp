@@ -1,6 +1,9 @@
-// sph-bench: time per particle-step of sph-taylor, and its strong scaling over threads.
+// sph-bench: time per particle-step of sph-taylor, and its strong scaling over threads or ranks.
 //   sph-bench --scene SCENE.json [--steps N] [--warmup N] [--record FILE]
-// Runs the scene's first steps (impact phase, plasticity active) with 1..max threads.
+//   mpirun -np R sph-bench ...      (R ranks, each with its OpenMP threads)
+// Runs the scene's first steps (impact phase, plasticity active). One process: 1, 2, 4 ... threads.
+// Under mpirun: the given ranks x threads once, and the time of each rank's phases (load balance).
+#include <mpi.h>
 #include <omp.h>
 
 #include <chrono>
@@ -16,7 +19,37 @@
 
 using namespace annsph;
 
+namespace {
+struct Timed {
+  double wall = 0;
+  std::size_t n = 0;
+  run::PhaseTimes phases;
+  double mpi = 0;  // of which inside MPI calls (waiting included)
+};
+
+Timed time_steps(const scene::Scene& sc, const parallel::Comm& comm, int warmup, int steps) {
+  run::Simulation sim(sc, comm);
+  for (int s = 0; s < warmup; ++s) sim.step();  // into the impact, where plasticity works
+  if (!comm.serial()) MPI_Barrier(comm.handle());
+  const run::PhaseTimes before = sim.phase_times();
+  const double mpi0 = comm.seconds_in_mpi();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) sim.step();
+  Timed t;
+  t.wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  t.n = sim.particles().n;
+  t.mpi = comm.seconds_in_mpi() - mpi0;
+  const run::PhaseTimes& a = sim.phase_times();
+  t.phases = {a.neighbours - before.neighbours, a.eos - before.eos, a.sph - before.sph,
+              a.material - before.material, a.integrate - before.integrate, 0};
+  return t;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  const parallel::Environment mpi(argc, argv);
+  const parallel::Comm comm = parallel::Comm::world();
+  const bool root = comm.rank() == 0;
   std::string scene_path, record;
   int steps = 100, warmup = 200;
   for (int i = 1; i < argc; ++i) {
@@ -25,37 +58,70 @@ int main(int argc, char** argv) {
     else if (a == "--steps" && i + 1 < argc) steps = std::stoi(argv[++i]);
     else if (a == "--warmup" && i + 1 < argc) warmup = std::stoi(argv[++i]);
     else if (a == "--record" && i + 1 < argc) record = argv[++i];
-    else { std::fprintf(stderr, "usage: sph-bench --scene SCENE.json [--steps N] [--warmup N] [--record FILE]\n"); return 2; }
+    else {
+      if (root) std::fprintf(stderr, "usage: sph-bench --scene SCENE.json [--steps N] [--warmup N] [--record FILE]\n");
+      return 2;
+    }
   }
-  if (scene_path.empty()) { std::fprintf(stderr, "sph-bench: --scene is required\n"); return 2; }
+  if (scene_path.empty()) {
+    if (root) std::fprintf(stderr, "sph-bench: --scene is required\n");
+    return 2;
+  }
   const auto sc = scene::load_scene(scene_path);
   const int maxt = omp_get_max_threads();
   std::string table;
-  double t1 = 0;
-  for (int th = 1; th <= maxt; th *= 2) {
-    omp_set_num_threads(th);
-    run::Simulation sim(sc);
-    for (int s = 0; s < warmup; ++s) sim.step();  // into the impact, where plasticity works
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int s = 0; s < steps; ++s) sim.step();
-    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double ns = 1e9 * w / (static_cast<double>(sim.particles().n) * steps);
-    if (th == 1) t1 = w;
+  auto head = [&](std::size_t n) {
+    char h[256];
+    std::snprintf(h, sizeof h, "sph-bench: %s, %zu particles, %s, %s, %d steps after %d warm-up steps\n",
+                  std::filesystem::path(scene_path).filename().c_str(), n, sc.material.c_str(), sc.integrator.c_str(),
+                  steps, warmup);
+    return std::string(h);
+  };
+  if (comm.serial()) {
+    double t1 = 0;
+    for (int th = 1; th <= maxt; th *= 2) {
+      omp_set_num_threads(th);
+      const Timed t = time_steps(sc, comm, warmup, steps);
+      const double ns = 1e9 * t.wall / (static_cast<double>(t.n) * steps);
+      if (th == 1) t1 = t.wall, table = head(t.n);
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "  1 rank x %d thread(s): %8.0f ns per particle-step (wall), %8.0f ns per particle-step per core, "
+                    "speed-up %.2f\n", th, ns, ns * th, t1 / t.wall);
+      table += line;
+      std::snprintf(line, sizeof line,
+                    "    neighbours %.3f s, eos %.3f s, sph sums %.3f s, material %.3f s, integrate %.3f s\n",
+                    t.phases.neighbours, t.phases.eos, t.phases.sph, t.phases.material, t.phases.integrate);
+      table += line;
+    }
+  } else {
+    const Timed t = time_steps(sc, comm, warmup, steps);
+    const double ns = 1e9 * t.wall / (static_cast<double>(t.n) * steps);
+    const int cores = comm.size() * maxt;
     char line[256];
-    std::snprintf(line, sizeof line, "  %d thread(s): %8.0f ns per particle-step (wall), %8.0f ns per particle-step per core, speed-up %.2f\n",
-                  th, ns, ns * th, t1 / w);
-    table += line;
-    if (th == 1) {
-      char head[256];
-      std::snprintf(head, sizeof head, "sph-bench: %s, %zu particles, %s, %d steps after %d warm-up steps\n",
-                    std::filesystem::path(scene_path).filename().c_str(), sim.particles().n, sc.material.c_str(), steps, warmup);
-      table = head + table;
+    std::snprintf(line, sizeof line, "  %d ranks x %d thread(s): %8.0f ns per particle-step (wall), %8.0f ns per particle-step per core\n",
+                  comm.size(), maxt, ns, ns * cores);
+    table = head(t.n) + line;
+    // each rank's busy time per phase: how even the slabs are
+    const double mine[6] = {t.phases.neighbours, t.phases.eos, t.phases.sph, t.phases.material, t.phases.integrate, t.mpi};
+    std::vector<double> all(6 * comm.size());
+    MPI_Gather(mine, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, 0, comm.handle());
+    for (int r = 0; r < comm.size(); ++r) {
+      const double* a = &all[6 * r];
+      std::snprintf(line, sizeof line,
+                    "    rank %d: neighbours %.3f s, eos %.3f s, sph sums %.3f s, material %.3f s, integrate %.3f s; "
+                    "in MPI (halo, reductions, waiting) %.3f s of the %.3f s\n",
+                    r, a[0], a[1], a[2], a[3], a[4], a[5], t.wall);
+      table += line;
     }
   }
-  std::fputs(table.c_str(), stdout);
-  if (!record.empty()) {
-    std::ofstream out(record, std::ios::app);
-    out << "## " << utc_timestamp() << " commit " << git_commit() << "\nmachine: " << host_description() << "\n" << table << "\n";
+  if (root) {
+    std::fputs(table.c_str(), stdout);
+    if (!record.empty()) {
+      std::ofstream out(record, std::ios::app);
+      out << "## " << utc_timestamp() << " commit " << git_commit() << "\nmachine: " << host_description() << "\n"
+          << table << "\n";
+    }
   }
   return 0;
 }

@@ -31,6 +31,9 @@ std::vector<Named> fields(run::Simulation& sim) {
 }  // namespace
 
 void write_checkpoint(const std::string& path, run::Simulation& sim) {
+  const auto eb = sim.energy_budget();  // collective, like the gather: every rank calls this function
+  sim.sync_state();
+  if (sim.comm().rank() != 0) return;
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     auto f = h5::File::create(tmp.string());
     for (const auto& n : fields(sim)) f.write("/" + n.name, *n.f, n.units);
@@ -42,7 +45,6 @@ void write_checkpoint(const std::string& path, run::Simulation& sim) {
     f.set_attr("/", "time_s", sim.time());
     f.set_attr("/", "step", static_cast<double>(sim.steps()));
     f.set_attr("/", "last_dt_s", sim.last_dt());
-    const auto eb = sim.energy_budget();
     f.set_attr("/", "energy_initial_J", sim.initial_energy());
     f.set_attr("/", "energy_stored_J", eb.stored);
     f.set_attr("/", "energy_anvil_loss_J", eb.anvil_loss);

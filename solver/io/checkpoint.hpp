@@ -7,6 +7,7 @@
 
 namespace annsph::io {
 
+// Collective: every rank calls it, rank 0 writes. Every rank reads (read_checkpoint).
 void write_checkpoint(const std::string& path, run::Simulation& sim);
 // Loads into a simulation built from the same scene; throws InputError on a mismatch.
 void read_checkpoint(const std::string& path, run::Simulation& sim);

@@ -27,7 +27,7 @@ double j2_radial_return(const J2Params& prm, const double* e, double* w, double&
 
 StepStats J2::update(sph::Particles& p, const sph::Tensor& L, double dt) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.n; ++i) {
+  for (std::size_t i = p.first; i < p.last; ++i) {
     advance_strain_and_rotate(p, L, dt, i);
     double e[9], w[9], S[9];
     const double tr = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;

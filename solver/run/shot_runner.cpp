@@ -20,11 +20,13 @@ namespace fs = std::filesystem;
 
 ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool quiet) {
   const auto& sc = sim.scene();
+  // every rank runs this loop (the solver's collectives are called in the same order); rank 0 writes
+  const bool writer = sim.comm().rank() == 0;
   const auto wall0 = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   fs::create_directories(fs::path(dir) / "snapshots");
   const std::string ts_path = (fs::path(dir) / "timeseries.csv").string();
-  if (resumed && fs::exists(ts_path)) {
+  if (writer && resumed && fs::exists(ts_path)) {
     // rows written after the checkpoint by the interrupted run would appear twice: drop them
     std::ifstream in(ts_path);
     std::string line, kept;
@@ -34,10 +36,13 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
     }
     write_text_atomically(ts_path, [&](std::ostream& o) { o << kept; });
   }
-  std::ofstream ts(ts_path, resumed ? std::ios::app : std::ios::trunc);
-  if (!resumed)
+  std::ofstream ts;
+  if (writer) ts.open(ts_path, resumed ? std::ios::app : std::ios::trunc);
+  if (writer && !resumed)
     ts << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
   auto row = [&] {
+    sim.sync_state();
+    if (!writer) return;
     const Diagnostics d = sim.diagnostics();
     char b[256];
     std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
@@ -52,7 +57,8 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
   int snap_index = 0;
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots")) (void)e, ++snap_index;
   auto snapshot = [&](const std::string& name) {
-    io::write_snapshot_xyz((fs::path(dir) / "snapshots" / name).string(), sim.particles(), sim.time(), sc.snapshot_fields);
+    sim.sync_state();
+    if (writer) io::write_snapshot_xyz((fs::path(dir) / "snapshots" / name).string(), sim.particles(), sim.time(), sc.snapshot_fields);
   };
   double peak_T = 0;
   ShotOutcome out;
@@ -80,16 +86,16 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
                           {"detail", fail->detail}, {"time_s", sim.time()}, {"wall_time_s", wall()},
                           {"scene", sc.source},
                           {"kept", "last good checkpoint.h5 and snapshots are from before this step"}};
+      out.summary = f;
+      if (!writer) return out;
       write_text_atomically(fs::path(dir) / "failure.json", [&](std::ostream& o) { o << f.dump(2) << "\n"; });
       std::fprintf(stderr, "sph-taylor: stopped at step %ld: particle %zu: %s\n", fail->step, fail->particle,
                    fail->detail.c_str());
-      out.summary = f;
       return out;
     }
     const auto t0 = std::chrono::steady_clock::now();
     if (sim.steps() % sc.timeseries_every == 0) row();
-    const Diagnostics d = (sim.steps() % 20 == 0) ? sim.diagnostics() : Diagnostics{};
-    peak_T = std::max(peak_T, d.max_temperature);
+    if (sim.steps() % 20 == 0) peak_T = std::max(peak_T, sim.max_temperature());
     if (sim.time() >= next_snap) {
       char name[64];
       std::snprintf(name, sizeof name, "snap_%05d.xyz", snap_index++);
@@ -101,21 +107,24 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       next_ckpt += sc.checkpoint_every;
     }
     t_out += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!quiet && wall() >= next_progress) {
+    // rank 0's clock decides, so that every rank joins the gather
+    if (!quiet && sim.comm().bcast(wall() >= next_progress, 0)) {
       next_progress = wall() + sc.progress_every_s;
+      sim.sync_state();
+      const double ke = sim.diagnostics().kinetic;
       const double frac = sim.time() / sc.end_time;
-      std::printf("sph-taylor: t = %7.2f us  step %8ld  dt %.3g s  KE %.3g of initial  L = %.3f mm  D = %.3f mm  "
+      if (writer) std::printf("sph-taylor: t = %7.2f us  step %8ld  dt %.3g s  KE %.3g of initial  L = %.3f mm  D = %.3f mm  "
                   "wall %.0f s  (end time in <= %.0f s)\n",
-                  sim.time() * 1e6, sim.steps(), sim.last_dt(), sim.diagnostics().kinetic / sim.initial_kinetic(),
+                  sim.time() * 1e6, sim.steps(), sim.last_dt(), ke / sim.initial_kinetic(),
                   sim.gauge().length(sim.particles()) * 1e3, sim.gauge().face_diameter(sim.particles()) * 1e3, wall(),
                   frac > 0 ? wall() * (1 - frac) / frac : 0.0);
       std::fflush(stdout);
     }
   }
   row();
-  ts.close();
+  if (writer) ts.close();
   snapshot("final.xyz");
-  io::write_checkpoint(ckpt, sim);
+  io::write_checkpoint(ckpt, sim);  // also gathers the state for what follows
   const Diagnostics d = sim.diagnostics();
   const auto& p = sim.particles();
   const double Lf = sim.gauge().length(p), Df = sim.gauge().face_diameter(p);
@@ -141,6 +150,8 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       {"neighbour_builds", sim.neighbour_builds()},
       {"wall_time_s", wall()},
       {"threads", omp_get_max_threads()},
+      {"ranks", sim.comm().size()},
+      {"rank0_time_in_mpi_s", sim.comm().seconds_in_mpi()},  // halo exchange, reductions and waiting for the others
       {"energy_J", {{"initial_total", sim.initial_energy()}, {"kinetic", eb.kinetic}, {"internal", eb.internal},
                     {"elastic_deviatoric", eb.elastic}, {"stored_plastic", eb.stored}, {"anvil_loss", eb.anvil_loss}}},
       {"energy_error", (eb.total() - sim.initial_energy()) / sim.initial_kinetic()},
@@ -150,7 +161,8 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       {"ns_per_particle_step", 1e9 * wall() / std::max<double>(1, static_cast<double>(p.n) * sim.steps())},
       {"scene", sc.source},
       {"provenance", provenance_record("sph-taylor")}};
-  write_text_atomically(fs::path(dir) / "summary.json", [&](std::ostream& o) { o << out.summary.dump(2) << "\n"; });
+  if (writer)
+    write_text_atomically(fs::path(dir) / "summary.json", [&](std::ostream& o) { o << out.summary.dump(2) << "\n"; });
   return out;
 }
 

@@ -18,7 +18,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_fraction * scene_.spacing) {
+Simulation::Simulation(scene::Scene s, parallel::Comm comm)
+    : scene_(std::move(s)), comm_(comm), nl_(scene_.skin_fraction * scene_.spacing) {
   if (scene_.eos == "ann") {
     policy_ = eos::parse_range_policy(scene_.eos_policy);
     // the kernel never throws inside a parallel loop: out-of-range states are counted and the
@@ -34,7 +35,10 @@ Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_f
   else if (scene_.material == "j2") material_ = std::make_unique<material::J2>(scene_.j2);
   else material_ = std::make_unique<material::Elastic>(scene_.poisson);
 
-  sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);
+  sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);  // every rank places all, identically
+  ranges_ = parallel::block_partition(p_.n, comm_.size());
+  p_.first = ranges_[comm_.rank()].first;
+  p_.last = ranges_[comm_.rank()].last;
   p_.kernel_scale = scene_.kernel_normalisation ? 1.0 / sph::bcc_gradient_normalisation() : 1.0;
   const material::InitialState init = eos_->zero_pressure_state(scene_.T0);  // P = 0 at T0
   p_.mass = init.rho * std::pow(scene_.spacing, 3) / 2;
@@ -46,22 +50,85 @@ Simulation::Simulation(scene::Scene s) : scene_(std::move(s)), nl_(scene_.skin_f
   material_->initialise(p_, scene_.orientation_seed);
   eos_outside_ += eos_->evaluate(p_);
   gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter);
-  ke0_ = diagnostics().kinetic;
+  ke0_ = diagnostics().kinetic;  // every rank holds the whole initial state
   e0_ = energy_budget().total();
-  nl_.build(p_);
+  build_neighbours(p_.x);
+  exchange(force_fields());
   // the first force pass needs the correction of the initial geometry
   sph::compute_kinematics(p_, nl_, scene_.gradient_correction, 0.0, rates_);
 }
 
 void Simulation::refresh() {
   eos_->evaluate(p_);
-  if (restart_x_build_[0].size() == p_.n) nl_.build_at(p_, restart_x_build_);
-  else nl_.build(p_);  // checkpoint without build positions: same physics, round-off differs
+  if (restart_x_build_[0].size() == p_.n) build_neighbours(restart_x_build_);
+  else build_neighbours(p_.x);  // checkpoint without build positions: same physics, round-off differs
   restart_x_build_ = {};
 }
 
+std::vector<sph::Field*> Simulation::force_fields() {
+  std::vector<sph::Field*> f = {&p_.x[0], &p_.x[1], &p_.x[2], &p_.v[0], &p_.v[1], &p_.v[2], &p_.rho, &p_.P, &p_.c};
+  if (material_->deviatoric())
+    for (auto& s : p_.S) f.push_back(&s);
+  if (scene_.gradient_correction == sph::Correction::consistent)
+    for (auto& a : rates_.A) f.push_back(&a);
+  return f;
+}
+
+void Simulation::exchange(std::vector<sph::Field*> fields) {
+  if (!comm_.serial()) halo_.exchange(comm_, fields);
+}
+
+// The halo is planned at the positions the list is built at, and those positions exchanged first,
+// so that a rank sees every candidate within the cutoff of its own particles.
+void Simulation::build_neighbours(sph::Vec3Field& x) {
+  if (!comm_.serial()) {
+    halo_.plan(comm_, ranges_, x[2], 2 * p_.h + nl_.skin());
+    p_.halo = halo_.received();
+    halo_.exchange(comm_, std::vector<sph::Field*>{&x[0], &x[1], &x[2]});
+  }
+  nl_.build_at(p_, x);
+}
+
+void Simulation::update_neighbours() {
+  if (!nl_.built_for(p_)) return build_neighbours(p_.x);
+  std::int64_t s[3];
+  nl_.displacement_sum(p_, s);
+  comm_.sum(s, 3);
+  double c[3];
+  sph::NeighbourList::mean_displacement(s, p_.n, c);
+  if (comm_.any(nl_.moved(p_, c))) build_neighbours(p_.x);
+}
+
+void Simulation::sync_state() {
+  if (comm_.serial()) return;
+  std::vector<sph::Field*> f;
+  for (auto* v : {&p_.x, &p_.v, &nl_.build_positions()})
+    for (auto& c : *v) f.push_back(&c);
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.K, &p_.c, &p_.wdot_work}) f.push_back(s);
+  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A, &rates_.L})
+    for (auto& c : *t) f.push_back(&c);
+  for (auto* s : material_->state()) f.push_back(s);
+  for (auto* field : f)
+    if (field->size() == p_.n) comm_.allgather(*field, ranges_);
+}
+
+// The failure of the lowest particle index over all ranks: what one rank would have reported.
+std::optional<Failure> Simulation::agree(std::optional<Failure> local) const {
+  if (comm_.serial()) return local;
+  const std::uint64_t none = ~std::uint64_t{0};
+  const std::uint64_t first = comm_.min(local ? static_cast<std::uint64_t>(local->particle) : none);
+  if (first == none) return std::nullopt;
+  int owner = 0;
+  while (!ranges_[owner].contains(first)) ++owner;
+  Failure f = local && local->particle == first ? *local : Failure{};
+  comm_.bcast(f.quantity, owner);
+  comm_.bcast(f.detail, owner);
+  f.step = steps_;
+  f.particle = first;
+  return f;
+}
 Diagnostics Simulation::diagnostics() const {
-  Diagnostics d;
+  Diagnostics d;  // every particle: after sync_state() on more than one rank
   d.min_density = 1e300;
   for (std::size_t i = 0; i < p_.n; ++i) {
     const double v2 = p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
@@ -80,7 +147,7 @@ EnergyBudget Simulation::energy_budget() const {
   EnergyBudget b;
   double el = 0, ie = 0;
 #pragma omp parallel for schedule(static) reduction(+ : el, ie)
-  for (std::size_t i = 0; i < p_.n; ++i) {
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     ie += p_.E[i];
     if (p_.S[0].empty()) continue;
     double s = 0;
@@ -88,8 +155,8 @@ EnergyBudget Simulation::energy_budget() const {
     el += s / (2 * p_.rho[i]);
   }
   b.kinetic = kinetic_energy();
-  b.internal = p_.mass * ie;
-  b.elastic = p_.mass * el;
+  b.internal = p_.mass * comm_.sum(ie);
+  b.elastic = p_.mass * comm_.sum(el);
   b.stored = stored_;
   b.anvil_loss = anvil_loss_;
   return b;
@@ -100,32 +167,39 @@ void Simulation::account_stored_work(double dt) {
   if (hf <= 0 || hf >= 1) return;  // all heat (nothing stored), or not tracked
   double s = 0;
 #pragma omp parallel for schedule(static) reduction(+ : s)
-  for (std::size_t i = 0; i < p_.n; ++i) s += p_.wdot_work[i];
-  stored_ += p_.mass * s * (1 / hf - 1) * dt;
+  for (std::size_t i = p_.first; i < p_.last; ++i) s += p_.wdot_work[i];
+  stored_ += p_.mass * comm_.sum(s) * (1 / hf - 1) * dt;
 }
 
 double Simulation::kinetic_energy() const {
   double k = 0;
-  for (std::size_t i = 0; i < p_.n; ++i)
+  for (std::size_t i = p_.first; i < p_.last; ++i)
     k += p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
-  return 0.5 * p_.mass * k;
+  return 0.5 * p_.mass * comm_.sum(k);
+}
+
+double Simulation::max_temperature() const {
+  double t = 0;
+  for (std::size_t i = p_.first; i < p_.last; ++i) t = std::max(t, p_.T[i]);
+  return comm_.max(t);
 }
 
 // checked every step: only the kinetic energy, not the full diagnostics
 bool Simulation::rod_at_rest() const { return kinetic_energy() < scene_.stop_kinetic_fraction * ke0_; }
 
 bool Simulation::rod_left_anvil() const {
-  const double zmin = *std::min_element(p_.x[2].begin(), p_.x[2].end());
-  if (zmin < z_wall_ + 0.05 * scene_.spacing) return false;
-  for (std::size_t i = 0; i < p_.n; ++i)
-    if (p_.v[2][i] < 0) return false;
+  double zmin = 1e300;
+  bool falling = false;
+  for (std::size_t i = p_.first; i < p_.last; ++i) zmin = std::min(zmin, p_.x[2][i]), falling |= p_.v[2][i] < 0;
+  if (comm_.min(zmin) < z_wall_ + 0.05 * scene_.spacing) return false;
+  if (comm_.any(falling)) return false;
   return steps_ > 0;
 }
 
 std::optional<Failure> Simulation::check_state() const {
   const double rho_floor = 0.2 * p_.mass * 2 / std::pow(scene_.spacing, 3);
   const double far = 20 * std::max(scene_.length, scene_.diameter);
-  for (std::size_t i = 0; i < p_.n; ++i) {
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     auto bad = [&](const char* q, double v) {
       std::ostringstream s;
       s << q << " = " << v;
@@ -146,27 +220,31 @@ std::optional<Failure> Simulation::check_state() const {
 
 std::optional<Failure> Simulation::step() {
   auto t0 = Clock::now();
-  nl_.update(p_);
+  update_neighbours();
   times_.neighbours += since(t0);
 
   t0 = Clock::now();
-  const long outside = eos_->evaluate(p_);
+  const long outside = comm_.sum(eos_->evaluate(p_));
   eos_outside_ += outside;
   times_.eos += since(t0);
   if (outside && scene_.eos_policy == "error") {
     const auto& box = dynamic_cast<material::AnnSolverEos&>(*eos_).eos();
-    for (std::size_t i = 0; i < p_.n; ++i)
+    std::optional<Failure> f;
+    for (std::size_t i = p_.first; i < p_.last && !f; ++i)
       if (!box.inside(p_.rho[i], p_.E[i])) {
         std::ostringstream s;
         s << "EOS queried outside its training box: rho = " << p_.rho[i] << " kg/m^3, E = " << p_.E[i] << " J/kg";
-        return Failure{steps_, i, "EOS state", s.str()};
+        f = Failure{steps_, i, "EOS state", s.str()};
       }
+    if ((f = agree(f))) return f;
   }
   double cmax = 0;
-  for (std::size_t i = 0; i < p_.n; ++i) cmax = std::max(cmax, p_.c[i]);
-  dt_ = scene_.cfl * p_.h / cmax;  // (38)
+  for (std::size_t i = p_.first; i < p_.last; ++i) cmax = std::max(cmax, p_.c[i]);
+  dt_ = scene_.cfl * p_.h / comm_.max(cmax);  // (38)
 
-  const material::StepStats ms = scene_.integrator == "leapfrog" ? leapfrog_step() : euler_step();
+  material::StepStats ms = scene_.integrator == "leapfrog" ? leapfrog_step() : euler_step();
+  ms.substeps = comm_.sum(ms.substeps);
+  ms.unconverged = comm_.sum(ms.unconverged);
   substeps_ += ms.substeps;
   dt_prev_ = dt_;
   t_ += dt_;
@@ -175,7 +253,7 @@ std::optional<Failure> Simulation::step() {
     return Failure{steps_, 0, "plasticity sub-steps",
                    std::to_string(ms.unconverged) + " particles hit the sub-step cap (max_substeps)"};
   }
-  return check_state();
+  return agree(check_state());
 }
 
 
@@ -184,6 +262,7 @@ std::optional<Failure> Simulation::step() {
 // stable much beyond CFL 0.2 (the stress-velocity pair is integrated by explicit Euler).
 material::StepStats Simulation::euler_step() {
   auto t0 = Clock::now();
+  exchange(force_fields());
   sph::compute_rates(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
   times_.sph += since(t0);
 
@@ -197,7 +276,7 @@ material::StepStats Simulation::euler_step() {
   account_stored_work(dt);
   double lost = 0;
 #pragma omp parallel for schedule(static) reduction(+ : lost)
-  for (std::size_t i = 0; i < p_.n; ++i) {
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     const double vz_arrival = p_.v[2][i];
     for (int d = 0; d < 3; ++d) {
       const double v_old = p_.v[d][i];
@@ -213,7 +292,7 @@ material::StepStats Simulation::euler_step() {
       if (p_.v[2][i] < 0) lost += vz_arrival * vz_arrival, p_.v[2][i] = 0;
     }
   }
-  anvil_loss_ += 0.5 * p_.mass * lost;
+  anvil_loss_ += 0.5 * p_.mass * comm_.sum(lost);
   record_face_rate();
   times_.integrate += since(t0);
   return ms;
@@ -226,6 +305,7 @@ material::StepStats Simulation::euler_step() {
 // wave, at the price of a second pass over the neighbours.
 material::StepStats Simulation::leapfrog_step() {
   auto t0 = Clock::now();
+  exchange(force_fields());
   sph::compute_forces(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
   times_.sph += since(t0);
 
@@ -234,7 +314,7 @@ material::StepStats Simulation::leapfrog_step() {
   const double dt = dt_, kick = steps_ == 0 ? 0.5 * dt : 0.5 * (dt_prev_ + dt), zw = z_wall_;
   double lost = 0;
 #pragma omp parallel for schedule(static) reduction(+ : lost)
-  for (std::size_t i = 0; i < p_.n; ++i) {
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     const double vz_arrival = p_.v[2][i];
     for (int d = 0; d < 3; ++d) p_.v[d][i] += rates_.dv[d][i] * kick;
     // the anvil as a kinematic constraint on the step's velocity: a particle that would cross it
@@ -246,10 +326,11 @@ material::StepStats Simulation::leapfrog_step() {
       p_.v[2][i] = v_new;
     }
   }
-  anvil_loss_ += 0.5 * p_.mass * lost;
+  anvil_loss_ += 0.5 * p_.mass * comm_.sum(lost);
   times_.integrate += since(t0);
 
   t0 = Clock::now();
+  exchange({&p_.v[0], &p_.v[1], &p_.v[2]});  // the halo's half-step velocities
   sph::compute_kinematics(p_, nl_, scene_.gradient_correction, 0.5 * dt, rates_);
   times_.sph += since(t0);
 
@@ -260,7 +341,7 @@ material::StepStats Simulation::leapfrog_step() {
   t0 = Clock::now();
   account_stored_work(dt);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p_.n; ++i) {
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     for (int d = 0; d < 3; ++d) p_.x[d][i] += p_.v[d][i] * dt;
     p_.rho[i] += rates_.drho[i] * dt;                  // (32)
     p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt;  // (36)
@@ -275,12 +356,12 @@ void Simulation::record_face_rate() {
   const double zw = z_wall_;
   double face_rate = 0;
 #pragma omp parallel for schedule(static) reduction(max : face_rate)
-  for (std::size_t i = 0; i < p_.n; ++i) {
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     if (p_.x[2][i] < zw + 0.5 * p_.h) {  // radial strain rate at the impact face, d v_r / d r ~ (L_xx + L_yy)/2
       face_rate = std::max(face_rate, 0.5 * (rates_.L[0][i] + rates_.L[4][i]));
     }
   }
-  peak_face_rate_ = std::max(peak_face_rate_, face_rate);
+  peak_face_rate_ = std::max(peak_face_rate_, comm_.max(face_rate));
 }
 
 }  // namespace annsph::run

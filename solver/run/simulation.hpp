@@ -6,6 +6,8 @@
 
 #include "../material/eos/solver_eos.hpp"
 #include "../material/material.hpp"
+#include "../parallel/comm.hpp"
+#include "../parallel/halo.hpp"
 #include "../scene/scene.hpp"
 #include "../sph/neighbour_list.hpp"
 #include "../sph/particles.hpp"
@@ -37,9 +39,16 @@ struct Diagnostics {
   double max_von_mises = 0, max_temperature = 0, min_density = 0;
 };
 
+// With more than one rank (parallel/comm.hpp) each rank advances a slab of the rod and mirrors its
+// halo; every decision (step size, neighbour rebuilds, stops, failures) is reduced exactly, so the
+// trajectory is the same bit for bit on any rank and thread count. Members marked "collective" must
+// be called by every rank; diagnostics() and the gauge read every particle and need sync_state() first.
 class Simulation {
  public:
-  explicit Simulation(scene::Scene s);
+  explicit Simulation(scene::Scene s, parallel::Comm comm = {});
+  const parallel::Comm& comm() const { return comm_; }
+  // collective: every rank gets the current state of every particle (for outputs and checkpoints)
+  void sync_state();
   const scene::Scene& scene() const { return scene_; }
   sph::Particles& particles() { return p_; }
   const sph::Particles& particles() const { return p_; }
@@ -57,20 +66,21 @@ class Simulation {
   void set_last_dt(double dt) { dt_prev_ = dt_ = dt; }
   double initial_kinetic() const { return ke0_; }
   void set_initial_kinetic(double k) { ke0_ = k; }
-  Diagnostics diagnostics() const;
-  EnergyBudget energy_budget() const;
+  Diagnostics diagnostics() const;   // all particles: after sync_state()
+  EnergyBudget energy_budget() const;  // collective
+  double max_temperature() const;      // collective
   double initial_energy() const { return e0_; }
   // restart: the accumulated terms of the budget
   void set_energy_accounts(double e0, double stored, double anvil) { e0_ = e0, stored_ = stored, anvil_loss_ = anvil; }
-  double kinetic_energy() const;  // J
+  double kinetic_energy() const;  // J, collective
   const PhaseTimes& phase_times() const { return times_; }
   long eos_out_of_range() const { return eos_outside_; }
   long plastic_substeps() const { return substeps_; }
   long neighbour_builds() const { return nl_.builds(); }
   double peak_face_strain_rate() const { return peak_face_rate_; }
-  bool rod_at_rest() const;
-  bool rod_left_anvil() const;
-  void refresh();  // EOS and neighbours after a restart (list rebuilt at its stored build positions)
+  bool rod_at_rest() const;     // collective
+  bool rod_left_anvil() const;  // collective
+  void refresh();  // collective: EOS and neighbours after a restart (list rebuilt at its stored build positions)
   const sph::NeighbourList& neighbours() const { return nl_; }
   // per-particle gradient correction the next force pass uses (checkpointed)
   sph::Tensor& gradient_correction() { return rates_.A; }
@@ -78,10 +88,18 @@ class Simulation {
 
  private:
   std::optional<Failure> check_state() const;
+  std::optional<Failure> agree(std::optional<Failure> local) const;  // the first failure over all ranks
+  std::vector<sph::Field*> force_fields();
+  void exchange(std::vector<sph::Field*> fields);
+  void build_neighbours(sph::Vec3Field& x);
+  void update_neighbours();
   material::StepStats euler_step();
   material::StepStats leapfrog_step();
   void record_face_rate();
   scene::Scene scene_;
+  parallel::Comm comm_;
+  std::vector<parallel::Range> ranges_;
+  parallel::Halo halo_;
   sph::Particles p_;
   sph::Rates rates_;
   sph::NeighbourList nl_;

@@ -10,12 +10,17 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   const std::size_t n = p.n;
   Vec3Field x_copy = x;  // x may be our own x_at_build_
   const double rc = 2 * p.h + skin_, rc2 = rc * rc;
+  // candidates: the owned block, then the halo (other ranks' particles; stale values elsewhere)
+  std::vector<std::uint32_t> active;
+  active.reserve(p.last - p.first + p.halo.size());
+  for (std::size_t i = p.first; i < p.last; ++i) active.push_back(static_cast<std::uint32_t>(i));
+  active.insert(active.end(), p.halo.begin(), p.halo.end());
   double lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
-    const auto [a, b] = std::minmax_element(x_copy[d].begin(), x_copy[d].end());
-    lo[d] = *a;
-    hi[d] = *b;
+    lo[d] = 1e300, hi[d] = -1e300;
+    for (const std::uint32_t i : active) lo[d] = std::min(lo[d], x_copy[d][i]), hi[d] = std::max(hi[d], x_copy[d][i]);
   }
+  if (active.empty()) lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;
   int nc[3];
   for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / rc) + 1);
   const long ncells = static_cast<long>(nc[0]) * nc[1] * nc[2];
@@ -24,18 +29,19 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((x_copy[d][i] - lo[d]) / rc));
   };
   // counting sort of particles into cells (deterministic order)
-  std::vector<std::uint32_t> cell_start(ncells + 1, 0), cell_items(n);
-  std::vector<long> cell_index(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::size_t na = active.size();
+  std::vector<std::uint32_t> cell_start(ncells + 1, 0), cell_items(na);
+  std::vector<long> cell_index(na);
+  for (std::size_t a = 0; a < na; ++a) {
     int c[3];
-    cell_of(i, c);
-    cell_index[i] = (static_cast<long>(c[2]) * nc[1] + c[1]) * nc[0] + c[0];
-    ++cell_start[cell_index[i] + 1];
+    cell_of(active[a], c);
+    cell_index[a] = (static_cast<long>(c[2]) * nc[1] + c[1]) * nc[0] + c[0];
+    ++cell_start[cell_index[a] + 1];
   }
   for (long c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
   {
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_items[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t a = 0; a < na; ++a) cell_items[fill[cell_index[a]]++] = active[a];
   }
   auto visit = [&](std::size_t i, auto&& emit) {
     int c[3];
@@ -54,9 +60,9 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
           }
         }
   };
-  offset_.assign(n + 1, 0);
+  offset_.assign(n + 1, 0);  // particles other ranks own get empty lists
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = p.first; i < p.last; ++i) {
     std::uint32_t count = 0;
     visit(i, [&](std::uint32_t) { ++count; });
     offset_[i + 1] = count;
@@ -64,7 +70,7 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
   index_.resize(offset_[n]);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = p.first; i < p.last; ++i) {
     std::uint32_t k = offset_[i];
     visit(i, [&](std::uint32_t j) { index_[k++] = j; });
     std::sort(index_.begin() + offset_[i], index_.begin() + offset_[i + 1]);
@@ -73,31 +79,50 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   ++builds_;
 }
 
+namespace {
+constexpr double kFixedPoint = 1099511627776.0;  // 2^40 per metre
+}
+
+void NeighbourList::displacement_sum(const Particles& p, std::int64_t sum[3]) const {
+  for (int d = 0; d < 3; ++d) {
+    std::int64_t s = 0;  // integers: the sum is exact, so it does not depend on how it is split
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (std::size_t i = p.first; i < p.last; ++i) s += std::llround((p.x[d][i] - x_at_build_[d][i]) * kFixedPoint);
+    sum[d] = s;
+  }
+}
+
+void NeighbourList::mean_displacement(const std::int64_t sum[3], std::size_t n, double c[3]) {
+  for (int d = 0; d < 3; ++d) c[d] = static_cast<double>(sum[d]) / kFixedPoint / static_cast<double>(n);
+}
+
+bool NeighbourList::moved(const Particles& p, const double c[3]) const {
+  const double lim2 = 0.25 * skin_ * skin_;
+  bool moved = false;
+#pragma omp parallel for reduction(|| : moved) schedule(static)
+  for (std::size_t i = p.first; i < p.last; ++i) {
+    const double dx = p.x[0][i] - x_at_build_[0][i] - c[0], dy = p.x[1][i] - x_at_build_[1][i] - c[1],
+                 dz = p.x[2][i] - x_at_build_[2][i] - c[2];
+    if (dx * dx + dy * dy + dz * dz > lim2) moved = true;
+  }
+  return moved;
+}
+
 bool NeighbourList::update(const Particles& p) {
-  if (x_at_build_[0].size() != p.n) {
+  if (!built_for(p)) {
     build(p);
     return true;
   }
   // Pair separations change only by relative motion: subtracting the mean displacement keeps
   // the test rigorous (|d_ij| <= |d_i - c| + |d_j - c| for any c) and stops a rod flying at
   // the impact velocity from rebuilding every few steps.
-  double c[3] = {0, 0, 0};
-  for (int d = 0; d < 3; ++d) {
-    double s = 0;
-#pragma omp parallel for reduction(+ : s) schedule(static)
-    for (std::size_t i = 0; i < p.n; ++i) s += p.x[d][i] - x_at_build_[d][i];
-    c[d] = s / static_cast<double>(p.n);
-  }
-  const double lim2 = 0.25 * skin_ * skin_;
-  bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
-  for (std::size_t i = 0; i < p.n; ++i) {
-    const double dx = p.x[0][i] - x_at_build_[0][i] - c[0], dy = p.x[1][i] - x_at_build_[1][i] - c[1],
-                 dz = p.x[2][i] - x_at_build_[2][i] - c[2];
-    if (dx * dx + dy * dy + dz * dz > lim2) moved = true;
-  }
-  if (moved) build(p);
-  return moved;
+  std::int64_t s[3];
+  displacement_sum(p, s);
+  double c[3];
+  mean_displacement(s, p.n, c);
+  const bool m = moved(p, c);
+  if (m) build(p);
+  return m;
 }
 
 }  // namespace annsph::sph

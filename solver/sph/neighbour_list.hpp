@@ -17,11 +17,21 @@ class NeighbourList {
  public:
   explicit NeighbourList(double skin) : skin_(skin) {}
   void build(const Particles& p) { build_at(p, p.x); }
-  // Builds from the given positions (a copy is kept for the displacement test).
+  // Builds from the given positions (a copy is kept for the displacement test): lists for the
+  // particles this rank owns, [p.first, p.last), over candidates among those and p.halo.
   void build_at(const Particles& p, const Vec3Field& x);
   const Vec3Field& build_positions() const { return x_at_build_; }
+  Vec3Field& build_positions() { return x_at_build_; }  // to gather them for a checkpoint
   // Rebuilds if a particle moved more than skin/2 since the last build; returns true if it did.
+  // One rank only; across ranks the caller reduces the two halves of the test below.
   bool update(const Particles& p);
+  // Displacement since the build of the owned particles, summed exactly (fixed point, 2^-40 m):
+  // the same on every rank count and thread count once summed over ranks.
+  void displacement_sum(const Particles& p, std::int64_t sum[3]) const;
+  static void mean_displacement(const std::int64_t sum[3], std::size_t n, double c[3]);
+  // True if an owned particle moved more than skin/2 relative to the mean displacement c (m).
+  bool moved(const Particles& p, const double c[3]) const;
+  bool built_for(const Particles& p) const { return x_at_build_[0].size() == p.n; }
   std::uint32_t begin(std::size_t i) const { return offset_[i]; }
   std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
   std::uint32_t operator[](std::uint32_t k) const { return index_[k]; }

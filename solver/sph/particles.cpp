@@ -4,6 +4,8 @@ namespace annsph::sph {
 
 void Particles::resize(std::size_t count) {
   n = count;
+  first = 0, last = count;
+  halo.clear();
   for (auto* f : {&x, &v})
     for (auto& c : *f) c.assign(count, 0.0);
   for (auto* f : {&rho, &E, &P, &T, &K, &c, &wdot_work}) f->assign(count, 0.0);

@@ -4,6 +4,7 @@
 // stay empty (no dislocation arrays for j2/elastic scenes; see material/).
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace annsph::sph {
@@ -22,6 +23,11 @@ struct Particles {
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
   Tensor u, w, S;      // total strain, plastic strain, stress deviator (Pa)
   Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (MODEL.md 36)
+  // Domain decomposition (parallel/): this process advances the particles [first, last) and
+  // mirrors the halo, particles other ranks own that its own interact with. Every array keeps the
+  // global indexing (length n); outside these two sets its values are stale. One rank: [0, n).
+  std::size_t first = 0, last = 0;
+  std::vector<std::uint32_t> halo;
 
   void resize(std::size_t count);
 };

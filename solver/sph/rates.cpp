@@ -18,10 +18,11 @@ constexpr int slot(int k) {
 
 template <int NT>
 void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, std::vector<PairRecord<NT>>& pd) {
-  const std::size_t n = p.n;
-  pd.resize(n);
+  pd.resize(p.n);
+  const std::size_t own = p.last - p.first, nh = p.halo.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < own + nh; ++k) {  // the particles this rank owns, then its halo
+    const std::size_t i = k < own ? p.first + k : p.halo[k - own];
     PairRecord<NT>& d = pd[i];
     d.x = p.x[0][i] + shift * p.v[0][i], d.y = p.x[1][i] + shift * p.v[1][i], d.z = p.x[2][i] + shift * p.v[2][i];
     d.vx = p.v[0][i], d.vy = p.v[1][i], d.vz = p.v[2][i];
@@ -66,7 +67,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
   const PairRecord<NT>* pd = records.data();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.n; ++i) {
+  for (std::size_t i = p.first; i < p.last; ++i) {
     const PairRecord<NT>& a_ = pd[i];
     const double xi = a_.x, yi = a_.y, zi = a_.z, vxi = a_.vx, vyi = a_.vy, vzi = a_.vz;
     const double ri = a_.rho, Pi = a_.P, ci = a_.c, inv_ri = a_.inv_rho;

@@ -1,5 +1,19 @@
+find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(test_solver test_kernel_and_sums.cpp test_materials.cpp test_dislocation.cpp test_simulation.cpp)
 target_link_libraries(test_solver PRIVATE annsph_solver annsph_test_support GTest::gtest_main)
-target_compile_definitions(test_solver PRIVATE SPH_TAYLOR_EXE="$<TARGET_FILE:sph-taylor>")
+target_compile_definitions(test_solver PRIVATE SPH_TAYLOR_EXE="$<TARGET_FILE:sph-taylor>"
+                                               MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_solver sph-taylor)
 gtest_discover_tests(test_solver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS solver)
+
+# The slab decomposition against one rank, in-process, on 2 and 3 ranks (3 slabs on 2 cores: oversubscribed).
+add_executable(test_solver_mpi test_solver_mpi.cpp)
+target_link_libraries(test_solver_mpi PRIVATE annsph_solver GTest::gtest MPI::MPI_CXX)
+target_compile_definitions(test_solver_mpi PRIVATE ANNSPH_SHIPPED_EOS="${CMAKE_SOURCE_DIR}/pipelines/eos/Cu.EOS.ANNp")
+foreach(ranks 2 3)
+  add_test(NAME solver_decomposition_${ranks}_ranks
+    COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
+            ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+            $<TARGET_FILE:test_solver_mpi>)
+  set_tests_properties(solver_decomposition_${ranks}_ranks PROPERTIES TIMEOUT 600 LABELS solver RUN_SERIAL TRUE)
+endforeach()

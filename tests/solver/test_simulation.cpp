@@ -274,3 +274,49 @@ TEST(SphTaylorCli, RefusesABadSceneBeforeRunning) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/rod/diameter_m: expected a number"), std::string::npos) << r.output;
 }
+
+// What a user runs: the same shot with mpirun writes the same files as one process (rank 0 writes
+// them from the gathered state; the diagnostics are taken over all particles, so even the energies
+// in the time series agree to the last digit), and a run stopped and resumed on ranks ends there too.
+TEST(SphTaylorCli, TwoRanksWriteTheSameShotAsOne) {
+  const auto dir = test::temp_dir("cli_ranks");
+  auto j = small_scene("dislocation", 150);
+  j["time"]["integrator"] = "leapfrog";
+  j["time"]["cfl"] = 0.3;
+  j["time"]["end_time_s"] = 6e-6;
+  j["output"]["timeseries_every_steps"] = 10;
+  j["output"]["checkpoint_every_s"] = 3e-6;
+  std::ofstream(dir / "s.json") << j.dump();
+  const std::string scene = " --scene " + (dir / "s.json").string() + " --out ";
+  const std::string mpi = std::string(MPIEXEC_EXE) + " --allow-run-as-root --oversubscribe -np 2 env OMP_NUM_THREADS=1 ";
+  const auto one = test::run(std::string(SPH_TAYLOR_EXE) + scene + (dir / "one").string());
+  ASSERT_EQ(one.code, 0) << one.output;
+  const auto two = test::run(mpi + SPH_TAYLOR_EXE + scene + (dir / "two").string());
+  ASSERT_EQ(two.code, 0) << two.output;
+  EXPECT_NE(two.output.find("2 rank(s) x 1 thread(s)"), std::string::npos) << two.output;
+  auto text = [](const std::filesystem::path& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_FALSE(text(dir / "one/snapshots/final.xyz").empty());
+  EXPECT_EQ(text(dir / "one/snapshots/final.xyz"), text(dir / "two/snapshots/final.xyz"));
+  EXPECT_EQ(text(dir / "one/timeseries.csv"), text(dir / "two/timeseries.csv"));
+  const auto s1 = json::parse(text(dir / "one/summary.json")), s2 = json::parse(text(dir / "two/summary.json"));
+  EXPECT_EQ(s2["ranks"], 2);
+  EXPECT_EQ(s1["final_length_mm"], s2["final_length_mm"]);
+  EXPECT_EQ(s1["final_diameter_mm"], s2["final_diameter_mm"]);
+  EXPECT_EQ(s1["steps"], s2["steps"]);
+  // the first half on 2 ranks, resumed on 3 for the second half: the one-process end state
+  auto half = j;
+  half["time"]["end_time_s"] = 3e-6;
+  std::ofstream(dir / "half.json") << half.dump();
+  const auto a = test::run(mpi + SPH_TAYLOR_EXE + " --scene " + (dir / "half.json").string() + " --out " +
+                           (dir / "resumed").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  std::string mpi3 = mpi;
+  mpi3.replace(mpi3.find("-np 2"), 5, "-np 3");
+  const auto b = test::run(mpi3 + SPH_TAYLOR_EXE + scene + (dir / "resumed").string() + " --restart");
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_NE(b.output.find("resumed at"), std::string::npos) << b.output;
+  EXPECT_EQ(text(dir / "one/snapshots/final.xyz"), text(dir / "resumed/snapshots/final.xyz"));
+}

@@ -42,7 +42,7 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
   const SlipSystems& sys = fcc_slip_systems();
   long substeps = 0, unconverged = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : substeps, unconverged)
-  for (std::size_t i = 0; i < p.n; ++i) {
+  for (std::size_t i = p.first; i < p.last; ++i) {
     MaterialPoint mp;
     {
       const double tr0 = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;

@@ -8,7 +8,7 @@ namespace annsph::material {
 
 long LinearEos::evaluate(sph::Particles& p) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.n; ++i) {
+  for (std::size_t i = p.first; i < p.last; ++i) {
     const double x = p.rho[i] / rho0_;
     p.P[i] = K0_ * (x - 1);
     p.K[i] = K0_ * x;
@@ -22,13 +22,13 @@ long AnnSolverEos::evaluate(sph::Particles& p) {
   long outside = 0;
   const std::size_t chunk = 4096;  // batched calls per thread, SoA
 #pragma omp parallel for schedule(static) reduction(+ : outside)
-  for (std::size_t s = 0; s < p.n; s += chunk) {
-    const std::size_t m = std::min(chunk, p.n - s);
+  for (std::size_t s = p.first; s < p.last; s += chunk) {  // results do not depend on the batch (ann_net.cpp)
+    const std::size_t m = std::min(chunk, p.last - s);
     outside += eos_.evaluate({p.rho.data() + s, m}, {p.E.data() + s, m},
                              {{p.P.data() + s, m}, {p.T.data() + s, m}, {p.K.data() + s, m}});
   }
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < p.n; ++i) p.c[i] = std::sqrt(std::max(p.K[i], 0.0) / p.rho[i]);
+  for (std::size_t i = p.first; i < p.last; ++i) p.c[i] = std::sqrt(std::max(p.K[i], 0.0) / p.rho[i]);
   return outside;
 }
 

@@ -1,0 +1,90 @@
+#include "comm.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace annsph::parallel {
+
+namespace {
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+}  // namespace
+
+Environment::Environment(int& argc, char**& argv) {
+  if (!launched_by_mpi()) return;
+  MPI_Init(&argc, &argv);
+  initialised_ = true;
+}
+
+Environment::~Environment() {
+  if (initialised_) MPI_Finalize();
+}
+
+Comm Comm::world() {
+  Comm c;
+  int init = 0;
+  MPI_Initialized(&init);
+  if (!init) return c;
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) return c;
+  c.comm_ = MPI_COMM_WORLD;
+  c.size_ = size;
+  MPI_Comm_rank(MPI_COMM_WORLD, &c.rank_);
+  return c;
+}
+
+namespace {
+template <class T>
+T reduce(const Comm& c, T v, MPI_Datatype t, MPI_Op op) {
+  if (c.serial()) return v;
+  const MpiTimer timer(c);
+  T r{};
+  MPI_Allreduce(&v, &r, 1, t, op, c.handle());
+  return r;
+}
+}  // namespace
+
+double Comm::sum(double v) const { return reduce(*this, v, MPI_DOUBLE, MPI_SUM); }
+double Comm::max(double v) const { return reduce(*this, v, MPI_DOUBLE, MPI_MAX); }
+double Comm::min(double v) const { return reduce(*this, v, MPI_DOUBLE, MPI_MIN); }
+long Comm::sum(long v) const { return reduce(*this, v, MPI_LONG, MPI_SUM); }
+std::uint64_t Comm::min(std::uint64_t v) const { return reduce(*this, v, MPI_UINT64_T, MPI_MIN); }
+bool Comm::any(bool v) const { return reduce(*this, static_cast<int>(v), MPI_INT, MPI_LOR) != 0; }
+
+void Comm::sum(std::int64_t* v, int n) const {
+  if (serial()) return;
+  const MpiTimer timer(*this);
+  MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, comm_);
+}
+
+bool Comm::bcast(bool v, int root) const {
+  if (serial()) return v;
+  const MpiTimer timer(*this);
+  int x = v;
+  MPI_Bcast(&x, 1, MPI_INT, root, comm_);
+  return x != 0;
+}
+
+void Comm::bcast(std::string& s, int root) const {
+  if (serial()) return;
+  const MpiTimer timer(*this);
+  long len = static_cast<long>(s.size());
+  MPI_Bcast(&len, 1, MPI_LONG, root, comm_);
+  s.resize(static_cast<std::size_t>(len));
+  MPI_Bcast(s.data(), static_cast<int>(len), MPI_CHAR, root, comm_);
+}
+
+void Comm::allgather(std::vector<double>& field, const std::vector<Range>& ranges) const {
+  if (serial() || field.empty()) return;
+  const MpiTimer timer(*this);
+  std::vector<int> counts(size_), displs(size_);
+  for (int r = 0; r < size_; ++r)
+    counts[r] = static_cast<int>(ranges[r].size()), displs[r] = static_cast<int>(ranges[r].first);
+  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, field.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
+}
+
+}  // namespace annsph::parallel

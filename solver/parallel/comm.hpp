@@ -1,0 +1,75 @@
+#pragma once
+// The solver's view of MPI: a communicator that is a single rank (no MPI call at all) unless MPI
+// was initialised and the world has more than one rank. Everything a step needs across ranks is
+// here: reductions of a few scalars, the owner's broadcast of a message, and the gather of owned
+// blocks for outputs. Reductions of min/max/any/integers are exact, so decisions taken on them (the
+// step size, neighbour-list rebuilds, failures) are the same on every rank and for every rank count.
+#include <mpi.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "partition.hpp"
+
+namespace annsph::parallel {
+
+class Comm {
+ public:
+  Comm() = default;        // one rank
+  static Comm world();     // MPI_COMM_WORLD when MPI is initialised, else one rank
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool serial() const { return size_ == 1; }
+  MPI_Comm handle() const { return comm_; }
+
+  double sum(double v) const;
+  double max(double v) const;
+  double min(double v) const;
+  long sum(long v) const;
+  void sum(std::int64_t* v, int n) const;  // in place, exact
+  std::uint64_t min(std::uint64_t v) const;
+  bool any(bool v) const;
+  bool bcast(bool v, int root) const;
+  void bcast(std::string& s, int root) const;
+  // Every rank ends with the whole field: rank r contributes [ranges[r].first, ranges[r].last).
+  void allgather(std::vector<double>& field, const std::vector<Range>& ranges) const;
+
+  // Wall seconds this rank spent inside MPI (waiting for the others included), shared by copies.
+  double seconds_in_mpi() const { return *mpi_s_; }
+  void add_mpi_time(double s) const { *mpi_s_ += s; }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+  std::shared_ptr<double> mpi_s_ = std::make_shared<double>(0.0);
+};
+
+// MPI for the lifetime of main(), initialised only when a launcher (mpirun, srun) started the
+// process: a plain start stays one rank and skips MPI's start-up (~0.6 s for a singleton here).
+class Environment {
+ public:
+  Environment(int& argc, char**& argv);
+  ~Environment();
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
+
+ private:
+  bool initialised_ = false;
+};
+
+// Adds the lifetime of the scope to the communicator's MPI time.
+class MpiTimer {
+ public:
+  explicit MpiTimer(const Comm& c) : c_(c), t0_(MPI_Wtime()) {}
+  ~MpiTimer() { c_.add_mpi_time(MPI_Wtime() - t0_); }
+  MpiTimer(const MpiTimer&) = delete;
+  MpiTimer& operator=(const MpiTimer&) = delete;
+
+ private:
+  const Comm& c_;
+  double t0_;
+};
+
+}  // namespace annsph::parallel
