@@ -25,6 +25,7 @@ struct Timed {
   std::size_t n = 0;
   run::PhaseTimes phases;
   double mpi = 0;  // of which inside MPI calls (waiting included)
+  std::size_t owned = 0;  // particles this rank owns at the end (after balancing)
 };
 
 Timed time_steps(const scene::Scene& sc, const parallel::Comm& comm, int warmup, int steps) {
@@ -39,6 +40,7 @@ Timed time_steps(const scene::Scene& sc, const parallel::Comm& comm, int warmup,
   t.wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   t.n = sim.particles().n;
   t.mpi = comm.seconds_in_mpi() - mpi0;
+  t.owned = sim.particles().last - sim.particles().first;
   const run::PhaseTimes& a = sim.phase_times();
   t.phases = {a.neighbours - before.neighbours, a.eos - before.eos, a.sph - before.sph,
               a.material - before.material, a.integrate - before.integrate, 0};
@@ -103,15 +105,16 @@ int main(int argc, char** argv) {
                   comm.size(), maxt, ns, ns * cores);
     table = head(t.n) + line;
     // each rank's busy time per phase: how even the slabs are
-    const double mine[6] = {t.phases.neighbours, t.phases.eos, t.phases.sph, t.phases.material, t.phases.integrate, t.mpi};
-    std::vector<double> all(6 * comm.size());
-    MPI_Gather(mine, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, 0, comm.handle());
+    const double mine[7] = {t.phases.neighbours, t.phases.eos, t.phases.sph, t.phases.material, t.phases.integrate, t.mpi,
+                            static_cast<double>(t.owned)};
+    std::vector<double> all(7 * comm.size());
+    MPI_Gather(mine, 7, MPI_DOUBLE, all.data(), 7, MPI_DOUBLE, 0, comm.handle());
     for (int r = 0; r < comm.size(); ++r) {
-      const double* a = &all[6 * r];
+      const double* a = &all[7 * r];
       std::snprintf(line, sizeof line,
-                    "    rank %d: neighbours %.3f s, eos %.3f s, sph sums %.3f s, material %.3f s, integrate %.3f s; "
-                    "in MPI (halo, reductions, waiting) %.3f s of the %.3f s\n",
-                    r, a[0], a[1], a[2], a[3], a[4], a[5], t.wall);
+                    "    rank %d (%.0f particles at the end): neighbours %.3f s, eos %.3f s, sph sums %.3f s, material %.3f s, "
+                    "integrate %.3f s; in MPI (halo, reductions, waiting) %.3f s of the %.3f s\n",
+                    r, a[6], a[0], a[1], a[2], a[3], a[4], a[5], t.wall);
       table += line;
     }
   }

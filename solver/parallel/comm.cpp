@@ -78,6 +78,14 @@ void Comm::bcast(std::string& s, int root) const {
   MPI_Bcast(s.data(), static_cast<int>(len), MPI_CHAR, root, comm_);
 }
 
+std::vector<double> Comm::allgather(double v) const {
+  std::vector<double> all(size_, v);
+  if (serial()) return all;
+  const MpiTimer timer(*this);
+  MPI_Allgather(&v, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
+  return all;
+}
+
 void Comm::allgather(std::vector<double>& field, const std::vector<Range>& ranges) const {
   if (serial() || field.empty()) return;
   const MpiTimer timer(*this);

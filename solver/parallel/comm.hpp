@@ -33,6 +33,7 @@ class Comm {
   bool any(bool v) const;
   bool bcast(bool v, int root) const;
   void bcast(std::string& s, int root) const;
+  std::vector<double> allgather(double v) const;  // one value per rank, in rank order
   // Every rank ends with the whole field: rank r contributes [ranges[r].first, ranges[r].last).
   void allgather(std::vector<double>& field, const std::vector<Range>& ranges) const;
 

@@ -15,4 +15,8 @@ struct Range {
 
 std::vector<Range> block_partition(std::size_t n, int ranks);
 
+// Blocks of equal cost, from the cost each block of `now` took (spread evenly over its particles).
+// Every rank keeps at least one particle.
+std::vector<Range> balanced_partition(const std::vector<Range>& now, const std::vector<double>& cost);
+
 }  // namespace annsph::parallel

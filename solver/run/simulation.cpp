@@ -96,7 +96,39 @@ void Simulation::update_neighbours() {
   comm_.sum(s, 3);
   double c[3];
   sph::NeighbourList::mean_displacement(s, p_.n, c);
-  if (comm_.any(nl_.moved(p_, c))) build_neighbours(p_.x);
+  if (!comm_.any(nl_.moved(p_, c))) return;
+  if (!comm_.serial() && steps_ - balanced_at_ >= 50) balance();
+  build_neighbours(p_.x);
+}
+
+// The plastic zone at the impact face costs more per particle (sub-steps, denser neighbours) than the
+// rest of the rod, so equal counts leave the far slabs waiting. At a list rebuild (at most every 50 steps:
+// a hand-over gathers the whole state), when a rank worked 5 % more than the mean since the last
+// balance, the blocks are cut again at equal measured cost.
+// Timing-driven, hence different from run to run, which is harmless: the trajectory does not depend
+// on the partition.
+void Simulation::balance() {
+  const std::vector<double> busy = comm_.allgather(busy_);
+  busy_ = 0;
+  balanced_at_ = steps_;
+  double mean = 0, most = 0;
+  for (double b : busy) mean += b / static_cast<double>(busy.size()), most = std::max(most, b);
+  if (!(mean > 0) || most < 1.05 * mean) return;
+  hand_over(parallel::balanced_partition(ranges_, busy));  // the caller builds the list
+}
+
+void Simulation::hand_over(const std::vector<parallel::Range>& ranges) {
+  sync_state();  // the particles that change hands, and everything else (rare: at rebuilds only)
+  ranges_ = ranges;
+  p_.first = ranges_[comm_.rank()].first;
+  p_.last = ranges_[comm_.rank()].last;
+}
+
+void Simulation::repartition(const std::vector<parallel::Range>& ranges) {
+  if (comm_.serial()) return;
+  hand_over(ranges);
+  // the same list as before (its build positions), so that every sum keeps its order
+  build_neighbours(nl_.build_positions());
 }
 
 void Simulation::sync_state() {
@@ -219,6 +251,14 @@ std::optional<Failure> Simulation::check_state() const {
 }
 
 std::optional<Failure> Simulation::step() {
+  const auto step0 = Clock::now();
+  const double mpi0 = comm_.seconds_in_mpi();
+  struct Busy {  // this rank's work in the step, for balance()
+    Simulation& s;
+    Clock::time_point t0;
+    double mpi0;
+    ~Busy() { s.busy_ += since(t0) - (s.comm_.seconds_in_mpi() - mpi0); }
+  } busy{*this, step0, mpi0};
   auto t0 = Clock::now();
   update_neighbours();
   times_.neighbours += since(t0);

@@ -49,6 +49,9 @@ class Simulation {
   const parallel::Comm& comm() const { return comm_; }
   // collective: every rank gets the current state of every particle (for outputs and checkpoints)
   void sync_state();
+  // collective: hands the particles to the ranks as given, at any step (the trajectory does not change)
+  void repartition(const std::vector<parallel::Range>& ranges);
+  const std::vector<parallel::Range>& partition() const { return ranges_; }
   const scene::Scene& scene() const { return scene_; }
   sph::Particles& particles() { return p_; }
   const sph::Particles& particles() const { return p_; }
@@ -93,6 +96,10 @@ class Simulation {
   void exchange(std::vector<sph::Field*> fields);
   void build_neighbours(sph::Vec3Field& x);
   void update_neighbours();
+  void balance();
+  void hand_over(const std::vector<parallel::Range>& ranges);
+  double busy_ = 0;  // this rank's seconds of work (MPI time excluded) since the last balance
+  long balanced_at_ = 0;
   material::StepStats euler_step();
   material::StepStats leapfrog_step();
   void record_face_rate();

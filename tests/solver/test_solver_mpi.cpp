@@ -72,6 +72,33 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
   }
 }
 
+TEST(Decomposition, HandingParticlesToOtherRanksMidRunChangesNothing) {
+  auto j = small_scene("dislocation", 150, "leapfrog");
+  run::Simulation one(make(j)), dist(make(j), world());
+  const std::size_t n = dist.particles().n;
+  for (int s = 0; s < 120; ++s) {
+    if (s == 30 || s == 75) {  // a lopsided split, then its mirror image
+      std::vector<double> cost(world().size(), 1.0);
+      cost[0] = s == 30 ? 4.0 : 0.25;
+      dist.repartition(parallel::balanced_partition(parallel::block_partition(n, world().size()), cost));
+      EXPECT_NE(dist.partition()[0].size(), n / world().size());
+    }
+    EXPECT_FALSE(one.step().has_value() || dist.step().has_value());
+  }
+  EXPECT_EQ(mismatches(dist, one), 0);
+}
+
+TEST(Decomposition, BalancedPartitionCutsAtEqualCost) {
+  using parallel::Range;
+  const auto r = parallel::balanced_partition({{0, 100}, {100, 200}}, {3.0, 1.0});
+  ASSERT_EQ(r.size(), 2u);  // cost 0.03 per particle in the first block: half the total at particle 66
+  EXPECT_EQ(r[0].first, 0u);
+  EXPECT_EQ(r[0].last, 66u);
+  EXPECT_EQ(r[1].last, 200u);
+  const auto e = parallel::balanced_partition({{0, 2}, {2, 3}, {3, 4}}, {0.0, 0.0, 9.0});
+  for (const auto& x : e) EXPECT_GE(x.size(), 1u);  // every rank keeps a particle
+}
+
 TEST(Decomposition, AnnEosGivesTheSameStatesOnAnySlab) {
   auto j = small_scene("dislocation", 150, "leapfrog");
   j["eos"] = {{"type", "ann"}, {"file", ANNSPH_SHIPPED_EOS}, {"policy", "clamp"}};
