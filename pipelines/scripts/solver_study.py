@@ -82,6 +82,7 @@ def main():
     for (i, c, h) in sorted(skip):
         rows.append({"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3, "status": "not run"})
     write_outputs(a, rows, Lr, Dr)
+    return 0 if ok else 1
 
 def summary_row(i, c, h, s, Lr, Dr):
     return {"integrator": i, "cfl": float(c), "spacing_mm": float(h) * 1e3, "particles": s["particles"], "steps": s["steps"],
@@ -175,7 +176,6 @@ def write_outputs(a, rows, Lr, Dr):
     except ImportError:
         print("solver-study: matplotlib missing, no plot", file=sys.stderr)
     print("solver-study: %s" % os.path.join(a.out, "study.csv"))
-    return 0 if ok else 1
 
 if __name__ == "__main__":
     sys.exit(main())
