@@ -153,9 +153,10 @@ def write_outputs(a, rows, Lr, Dr):
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
         marks = {"euler": "o", "symplectic": "s", "leapfrog": "^"}
         colours = {}
+        ri, rc, rh = a.reference.split(":")
         for x in rows:
-            if "err_L" not in x:
-                continue
+            if "err_L" not in x or (x["integrator"], x["cfl"], x["spacing_mm"]) == (ri, float(rc), float(rh) * 1e3):
+                continue  # the reference itself (error 0)
             col = colours.setdefault(x["spacing_mm"], "C%d" % len(colours))
             for k, q in enumerate(("err_L", "err_D")):
                 ax[k].loglog(max(x["wall_s"], 0.1), max(abs(x[q]) * 100, 1e-3), marks.get(x["integrator"], "x"), color=col)
