@@ -6,7 +6,7 @@ add_library(annsph_solver STATIC
   material/material.cpp material/elastic.cpp material/j2.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
-  parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp
+  parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
   scene/scene.cpp run/simulation.cpp run/shot_runner.cpp io/snapshot_xyz.cpp io/checkpoint.cpp)
 # The pair sums vectorise only if GCC may reorder their additions and drop errno from sqrt; the
 # order is still fixed at compile time, so results stay deterministic and thread-independent.

@@ -1,0 +1,105 @@
+// The Simulation's work across ranks (parallel/): which fields a pass reads from the halo, the
+// neighbour list with its halo plan, the cost balance of the slabs, the gather for outputs, and the
+// agreement on a failure. With one rank each of these reduces to the serial step.
+#include <algorithm>
+
+#include "simulation.hpp"
+
+namespace annsph::run {
+
+std::vector<sph::Field*> Simulation::force_fields() {
+  std::vector<sph::Field*> f = {&p_.x[0], &p_.x[1], &p_.x[2], &p_.v[0], &p_.v[1], &p_.v[2], &p_.rho, &p_.P, &p_.c};
+  if (material_->deviatoric())
+    for (auto& s : p_.S) f.push_back(&s);
+  if (scene_.gradient_correction == sph::Correction::consistent)
+    for (auto& a : rates_.A) f.push_back(&a);
+  return f;
+}
+
+void Simulation::exchange(std::vector<sph::Field*> fields) {
+  if (!comm_.serial()) halo_.exchange(comm_, fields);
+}
+
+// The halo is planned at the positions the list is built at, and those positions exchanged first,
+// so that a rank sees every candidate within the cutoff of its own particles.
+void Simulation::build_neighbours(sph::Vec3Field& x) {
+  if (!comm_.serial()) {
+    halo_.plan(comm_, ranges_, x[2], 2 * p_.h + nl_.skin());
+    p_.halo = halo_.received();
+    halo_.exchange(comm_, std::vector<sph::Field*>{&x[0], &x[1], &x[2]});
+  }
+  nl_.build_at(p_, x);
+}
+
+void Simulation::update_neighbours() {
+  if (!nl_.built_for(p_)) return build_neighbours(p_.x);
+  std::int64_t s[3];
+  nl_.displacement_sum(p_, s);
+  comm_.sum(s, 3);
+  double c[3];
+  sph::NeighbourList::mean_displacement(s, p_.n, c);
+  if (!comm_.any(nl_.moved(p_, c))) return;
+  if (!comm_.serial() && steps_ - balanced_at_ >= 50) balance();
+  build_neighbours(p_.x);
+}
+
+// The plastic zone at the impact face costs more per particle (sub-steps, denser neighbours) than the
+// rest of the rod, so equal counts leave the far slabs waiting. At a list rebuild (at most every 50 steps:
+// a hand-over gathers the whole state), when a rank worked 5 % more than the mean since the last
+// balance, the blocks are cut again at equal measured cost.
+// Timing-driven, hence different from run to run, which is harmless: the trajectory does not depend
+// on the partition.
+void Simulation::balance() {
+  const std::vector<double> busy = comm_.allgather(busy_);
+  busy_ = 0;
+  balanced_at_ = steps_;
+  double mean = 0, most = 0;
+  for (double b : busy) mean += b / static_cast<double>(busy.size()), most = std::max(most, b);
+  if (!(mean > 0) || most < 1.05 * mean) return;
+  hand_over(parallel::balanced_partition(ranges_, busy));  // the caller builds the list
+}
+
+void Simulation::hand_over(const std::vector<parallel::Range>& ranges) {
+  sync_state();  // the particles that change hands, and everything else (rare: at rebuilds only)
+  ranges_ = ranges;
+  p_.first = ranges_[comm_.rank()].first;
+  p_.last = ranges_[comm_.rank()].last;
+}
+
+void Simulation::repartition(const std::vector<parallel::Range>& ranges) {
+  if (comm_.serial()) return;
+  hand_over(ranges);
+  // the same list as before (its build positions), so that every sum keeps its order
+  build_neighbours(nl_.build_positions());
+}
+
+void Simulation::sync_state() {
+  if (comm_.serial()) return;
+  std::vector<sph::Field*> f;
+  for (auto* v : {&p_.x, &p_.v, &nl_.build_positions()})
+    for (auto& c : *v) f.push_back(&c);
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.K, &p_.c, &p_.wdot_work}) f.push_back(s);
+  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A, &rates_.L})
+    for (auto& c : *t) f.push_back(&c);
+  for (auto* s : material_->state()) f.push_back(s);
+  for (auto* field : f)
+    if (field->size() == p_.n) comm_.allgather(*field, ranges_);
+}
+
+// The failure of the lowest particle index over all ranks: what one rank would have reported.
+std::optional<Failure> Simulation::agree(std::optional<Failure> local) const {
+  if (comm_.serial()) return local;
+  const std::uint64_t none = ~std::uint64_t{0};
+  const std::uint64_t first = comm_.min(local ? static_cast<std::uint64_t>(local->particle) : none);
+  if (first == none) return std::nullopt;
+  int owner = 0;
+  while (!ranges_[owner].contains(first)) ++owner;
+  Failure f = local && local->particle == first ? *local : Failure{};
+  comm_.bcast(f.quantity, owner);
+  comm_.bcast(f.detail, owner);
+  f.step = steps_;
+  f.particle = first;
+  return f;
+}
+
+}  // namespace annsph::run
