@@ -59,6 +59,7 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
 }
 
 void Simulation::refresh() {
+  synced_ = false;  // a checkpoint was just read; P and T are evaluated for the owned particles only
   eos_->evaluate(p_);
   if (restart_x_build_[0].size() == p_.n) build_neighbours(restart_x_build_);
   else build_neighbours(p_.x);  // checkpoint without build positions: same physics, round-off differs
@@ -157,6 +158,7 @@ std::optional<Failure> Simulation::check_state() const {
 }
 
 std::optional<Failure> Simulation::step() {
+  synced_ = false;
   const auto step0 = Clock::now();
   const double mpi0 = comm_.seconds_in_mpi();
   struct Busy {  // this rank's work in the step, for balance()

@@ -98,6 +98,7 @@ class Simulation {
   void update_neighbours();
   void balance();
   void hand_over(const std::vector<parallel::Range>& ranges);
+  bool synced_ = false;  // every rank holds the whole current state (sync_state)
   double busy_ = 0;  // this rank's seconds of work (MPI time excluded) since the last balance
   long balanced_at_ = 0;
   material::StepStats euler_step();

@@ -73,17 +73,21 @@ void Simulation::repartition(const std::vector<parallel::Range>& ranges) {
   build_neighbours(nl_.build_positions());
 }
 
+// What outputs, checkpoints and a hand-over read: K, c, the rates and the heating rate are recomputed
+// for the owned particles before the step uses them. A row, a snapshot and a checkpoint often fall on
+// the same step: only the first gathers (the state changes only in step()).
 void Simulation::sync_state() {
-  if (comm_.serial()) return;
+  if (comm_.serial() || synced_) return;
   std::vector<sph::Field*> f;
   for (auto* v : {&p_.x, &p_.v, &nl_.build_positions()})
     for (auto& c : *v) f.push_back(&c);
-  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.K, &p_.c, &p_.wdot_work}) f.push_back(s);
-  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A, &rates_.L})
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T}) f.push_back(s);
+  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A})
     for (auto& c : *t) f.push_back(&c);
   for (auto* s : material_->state()) f.push_back(s);
   for (auto* field : f)
     if (field->size() == p_.n) comm_.allgather(*field, ranges_);
+  synced_ = true;
 }
 
 // The failure of the lowest particle index over all ranks: what one rank would have reported.
