@@ -8,8 +8,9 @@ add_library(annsph_solver STATIC
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
   parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
   scene/scene.cpp run/simulation.cpp run/shot_runner.cpp io/snapshot_xyz.cpp io/checkpoint.cpp)
-# The pair sums vectorise only if GCC may reorder their additions and drop errno from sqrt; the
-# order is still fixed at compile time, so results stay deterministic and thread-independent.
+# The pair sums are explicit SIMD (std::experimental::simd, sph/rates.cpp); these flags let GCC keep
+# sqrt inline (no errno) and fuse the scalar tails. The order of every sum is still fixed at compile
+# time, so results stay deterministic and independent of the thread and rank count.
 set_source_files_properties(sph/rates.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(annsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -75,6 +75,31 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     visit(i, [&](std::uint32_t j) { index_[k++] = j; });
     std::sort(index_.begin() + offset_[i], index_.begin() + offset_[i + 1]);
   }
+  // windows: greedy over the sorted list, each window starting at the first neighbour not yet covered
+  auto for_windows = [&](std::size_t i, auto&& emit) {
+    const std::uint32_t e = offset_[i + 1];
+    for (std::uint32_t k = offset_[i]; k < e;) {
+      const std::uint32_t j0 = index_[k];
+      std::uint8_t mask = 0;
+      for (; k < e && index_[k] < j0 + kWindow; ++k) mask = static_cast<std::uint8_t>(mask | (1u << (index_[k] - j0)));
+      emit(j0, mask);
+    }
+  };
+  window_offset_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = p.first; i < p.last; ++i) {
+    std::uint32_t count = 0;
+    for_windows(i, [&](std::uint32_t, std::uint8_t) { ++count; });
+    window_offset_[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) window_offset_[i + 1] += window_offset_[i];
+  window_first_.resize(window_offset_[n]);
+  window_mask_.resize(window_offset_[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = p.first; i < p.last; ++i) {
+    std::uint32_t w = window_offset_[i];
+    for_windows(i, [&](std::uint32_t j0, std::uint8_t mask) { window_first_[w] = j0, window_mask_[w++] = mask; });
+  }
   x_at_build_ = std::move(x_copy);
   ++builds_;
 }

@@ -15,6 +15,12 @@ namespace annsph::sph {
 
 class NeighbourList {
  public:
+  // The same lists as windows of kWindow consecutive indices (first index, lane mask), the form
+  // the vectorised pair sums read (sph/rates.cpp): the rod is built row by row, so a particle's
+  // neighbours are mostly short runs of consecutive indices and a window loads them contiguously
+  // instead of gathering them one by one. Bit l of a mask: index first + l is a neighbour.
+  static constexpr int kWindow = 4;
+
   explicit NeighbourList(double skin) : skin_(skin) {}
   void build(const Particles& p) { build_at(p, p.x); }
   // Builds from the given positions (a copy is kept for the displacement test): lists for the
@@ -37,12 +43,19 @@ class NeighbourList {
   std::uint32_t operator[](std::uint32_t k) const { return index_[k]; }
   const std::uint32_t* data() const { return index_.data(); }
   std::size_t pairs() const { return index_.size(); }
+  std::uint32_t window_begin(std::size_t i) const { return window_offset_[i]; }
+  std::uint32_t window_end(std::size_t i) const { return window_offset_[i + 1]; }
+  const std::uint32_t* window_first() const { return window_first_.data(); }
+  const std::uint8_t* window_mask() const { return window_mask_.data(); }
+  std::size_t windows() const { return window_first_.size(); }
   long builds() const { return builds_; }
   double skin() const { return skin_; }
 
  private:
   double skin_;
   std::vector<std::uint32_t> offset_, index_;
+  std::vector<std::uint32_t> window_offset_, window_first_;
+  std::vector<std::uint8_t> window_mask_;
   Vec3Field x_at_build_;
   long builds_ = 0;
 };

@@ -2,6 +2,7 @@
 // Particle state, structure of arrays. Tensors are stored as 9 arrays (row-major component
 // ij at [3*i+j]) so that kernels stay plain loops over particles. Arrays a scene does not need
 // stay empty (no dislocation arrays for j2/elastic scenes; see material/).
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -32,21 +33,33 @@ struct Particles {
   void resize(std::size_t count);
 };
 
-// What a neighbour contributes to the SPH sums, packed per particle so the pair loop reads one
-// contiguous record instead of 20 separate arrays. T is the stress sigma, or sigma A with the
-// consistent gradient correction (sph/rates.hpp): NT = 6 stores a symmetric T (xx xy xz yy yz zz;
-// 128 bytes, two cache lines), NT = 9 a general one, row-major (192 bytes).
+// What a neighbour contributes to the SPH sums, packed field by field (structure of arrays) so
+// that the pair sums load a window of consecutive particles with one vector load per field
+// (sph/rates.cpp). T is the stress sigma, or sigma A with the consistent gradient correction:
+// NT = 6 stores a symmetric T (xx xy xz yy yz zz), NT = 9 a general one, row-major. Each field is
+// padded past n so that a window starting near the end stays inside; entries nobody packed hold
+// harmless values (far away, unit density), so masked-out lanes never produce inf or NaN.
 template <int NT>
-struct alignas(64) PairRecord {
-  double x, y, z, vx, vy, vz, rho, P, c, inv_rho;
-  double T[NT];
+struct PairFields {
+  enum Field { x, y, z, vx, vy, vz, rho, P, c, inv_rho, T0, count = T0 + NT };
+  static constexpr std::size_t kPad = 8;
+  std::size_t stride = 0;
+  std::vector<double> data;
+  double* operator[](int f) { return data.data() + f * stride; }
+  const double* operator[](int f) const { return data.data() + f * stride; }
+  void resize(std::size_t n) {
+    if (stride == n + kPad) return;
+    stride = n + kPad;
+    data.assign(count * stride, 0.0);
+    for (int f : {x, y, z}) std::fill_n((*this)[f], stride, 1e30);
+    for (int f : {rho, inv_rho}) std::fill_n((*this)[f], stride, 1.0);
+  }
 };
-using PairData = PairRecord<6>;
 
 // Rates from the SPH sums (MODEL.md 32, 33, 36, 37), and the sums' scratch space.
 struct Rates {
-  std::vector<PairRecord<6>> pair_data;
-  std::vector<PairRecord<9>> pair_data_full;  // consistent correction only
+  PairFields<6> pair_data;
+  PairFields<9> pair_data_full;  // consistent correction only
   Vec3Field dv;   // m/s^2
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)

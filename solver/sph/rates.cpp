@@ -1,12 +1,16 @@
 #include "rates.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <experimental/simd>
 #include <vector>
 
 #include "kernel.hpp"
 
 namespace annsph::sph {
 namespace {
+
+namespace stdx = std::experimental;
 
 // Packs what a neighbour contributes into one record per particle; positions at x + shift v.
 // row-major component k of T in a record of NT values
@@ -17,25 +21,37 @@ constexpr int slot(int k) {
 }
 
 template <int NT>
-void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, std::vector<PairRecord<NT>>& pd) {
+void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, PairFields<NT>& pd) {
+  using F = PairFields<NT>;
   pd.resize(p.n);
+  double* const xs = pd[F::x];
+  double* const ys = pd[F::y];
+  double* const zs = pd[F::z];
+  double* const vxs = pd[F::vx];
+  double* const vys = pd[F::vy];
+  double* const vzs = pd[F::vz];
+  double* const rhos = pd[F::rho];
+  double* const Ps = pd[F::P];
+  double* const cs = pd[F::c];
+  double* const irs = pd[F::inv_rho];
+  double* const Ts = pd[F::T0];
+  const std::size_t stride = pd.stride;
   const std::size_t own = p.last - p.first, nh = p.halo.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < own + nh; ++k) {  // the particles this rank owns, then its halo
     const std::size_t i = k < own ? p.first + k : p.halo[k - own];
-    PairRecord<NT>& d = pd[i];
-    d.x = p.x[0][i] + shift * p.v[0][i], d.y = p.x[1][i] + shift * p.v[1][i], d.z = p.x[2][i] + shift * p.v[2][i];
-    d.vx = p.v[0][i], d.vy = p.v[1][i], d.vz = p.v[2][i];
-    d.rho = p.rho[i], d.P = p.P[i], d.c = p.c[i], d.inv_rho = 1.0 / p.rho[i];
+    xs[i] = p.x[0][i] + shift * p.v[0][i], ys[i] = p.x[1][i] + shift * p.v[1][i], zs[i] = p.x[2][i] + shift * p.v[2][i];
+    vxs[i] = p.v[0][i], vys[i] = p.v[1][i], vzs[i] = p.v[2][i];
+    rhos[i] = p.rho[i], Ps[i] = p.P[i], cs[i] = p.c[i], irs[i] = 1.0 / p.rho[i];
     double sig[9];
-    for (int k = 0; k < 9; ++k) sig[k] = (deviatoric ? p.S[k][i] : 0.0) - (k % 4 == 0 ? p.P[i] : 0.0);
+    for (int q = 0; q < 9; ++q) sig[q] = (deviatoric ? p.S[q][i] : 0.0) - (q % 4 == 0 ? p.P[i] : 0.0);
     if constexpr (NT == 6) {
-      for (int k = 0; k < 9; ++k) d.T[slot<6>(k)] = sig[k];
+      for (int q = 0; q < 9; ++q) Ts[slot<6>(q) * stride + i] = sig[q];
     } else {
-    const Tensor& a = *A;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        d.T[3 * r + c] = sig[3 * r] * a[c][i] + sig[3 * r + 1] * a[3 + c][i] + sig[3 * r + 2] * a[6 + c][i];
+      const Tensor& a = *A;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          Ts[(3 * r + c) * stride + i] = sig[3 * r] * a[c][i] + sig[3 * r + 1] * a[3 + c][i] + sig[3 * r + 2] * a[6 + c][i];
     }
   }
 }
@@ -56,62 +72,81 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 }
 
 // One pass over every particle's neighbours; Force and Kin select which sums it forms, so the
-// fused and the split calls share one copy of the pair arithmetic. The inner loop is written
-// without branches (pairs beyond 2h get f = 0) and with scalar accumulators so that it
-// vectorises (gathers over the neighbour records); the summation order per particle is fixed by
-// its neighbour list, so the result does not depend on the thread count.
+// fused and the split calls share one copy of the pair arithmetic. The neighbours come in windows
+// of kWindow consecutive indices (neighbour_list.hpp), computed as one SIMD vector (the lanes of
+// non-neighbours and pairs beyond 2h get f = 0, and every contribution carries f); each lane
+// accumulates its own partial sums, added at the end. The order of every sum is fixed by the
+// particle's windows, so the result does not depend on the thread or rank count.
 template <bool Force, bool Kin, int NT>
-void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const std::vector<PairRecord<NT>>& records,
+void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
-  const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h;
+  using F = PairFields<NT>;
+  constexpr int W = NeighbourList::kWindow;
+  using V = stdx::fixed_size_simd<double, W>;
+  using M = typename V::mask_type;
+  const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
-  const PairRecord<NT>* pd = records.data();
+  const double *const X = pd[F::x], *const Y = pd[F::y], *const Z = pd[F::z];
+  const double *const VX = pd[F::vx], *const VY = pd[F::vy], *const VZ = pd[F::vz];
+  const double *const RHO = pd[F::rho], *const PP = pd[F::P], *const CC = pd[F::c], *const IR = pd[F::inv_rho];
+  const double* TT[NT];
+  for (int q = 0; q < NT; ++q) TT[q] = pd[F::T0 + q];
+  const std::uint32_t* wfirst = nl.window_first();
+  const std::uint8_t* wmask = nl.window_mask();
+  // lane_on[mask]: 1 in the lanes whose bit is set in a window's mask, 0 elsewhere
+  V lane_on[1 << W];
+  for (int b = 0; b < (1 << W); ++b) lane_on[b] = V([b](auto l) { return (b >> l) & 1 ? 1.0 : 0.0; });
 #pragma omp parallel for schedule(static)
   for (std::size_t i = p.first; i < p.last; ++i) {
-    const PairRecord<NT>& a_ = pd[i];
-    const double xi = a_.x, yi = a_.y, zi = a_.z, vxi = a_.vx, vyi = a_.vy, vzi = a_.vz;
-    const double ri = a_.rho, Pi = a_.P, ci = a_.c, inv_ri = a_.inv_rho;
-    const double T0 = a_.T[slot<NT>(0)], T1 = a_.T[slot<NT>(1)], T2 = a_.T[slot<NT>(2)], T3 = a_.T[slot<NT>(3)],
-                 T4 = a_.T[slot<NT>(4)], T5 = a_.T[slot<NT>(5)], T6 = a_.T[slot<NT>(6)], T7 = a_.T[slot<NT>(7)],
-                 T8 = a_.T[slot<NT>(8)];
-    double drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
-    double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
-    double G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
-    const std::uint32_t kb = nl.begin(i), ke = nl.end(i);
-    const std::uint32_t* idx = nl.data();
-    for (std::uint32_t k = kb; k < ke; ++k) {
-      const PairRecord<NT>& b_ = pd[idx[k]];
-      const double dx = xi - b_.x, dy = yi - b_.y, dz = zi - b_.z;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double f = r2 >= rmax2 ? 0.0 : fs * kernel_f_shape(std::sqrt(r2) * inv_h);  // (31)
-      const double dvx = vxi - b_.vx, dvy = vyi - b_.vy, dvz = vzi - b_.vz;
-      const double vx = dvx * dx + dvy * dy + dvz * dz;
-      const double rj = b_.rho;
+    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i];
+    const double ri = RHO[i], Pi = PP[i], ci = CC[i], inv_ri = IR[i];
+    double Ti[9];
+    for (int q = 0; q < 9; ++q) Ti[q] = TT[slot<NT>(q)][i];
+    V drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
+    V L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
+    V G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
+    const std::uint32_t wb = nl.window_begin(i), we = nl.window_end(i);
+    for (std::uint32_t w = wb; w < we; ++w) {
+      const std::uint32_t j = wfirst[w];
+      const auto load = [j](const double* f) { return V(f + j, stdx::element_aligned); };
+      const M listed = lane_on[wmask[w]] != 0;
+      const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
+      V r2 = dx * dx + dy * dy + dz * dz;
+      stdx::where(!listed, r2) = 4 * rmax2;  // lanes that are not neighbours (the particle itself, say) get f = 0
+      const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi - load(VZ);
+      const V vx = dvx * dx + dvy * dy + dvz * dz;
+      const V rj = load(RHO), inv_rj = load(IR);
+      // (31), the cubic spline's f
+      const V q = stdx::sqrt(r2) * inv_h, w2 = 2 - q;
+      V shape = 3 * q - 4;
+      stdx::where(q > 1, shape) = -w2 * w2 / q;
+      stdx::where(r2 >= rmax2, shape) = 0;
+      const V f = fs * shape;
       // (34), (35): approaching pairs only
-      const double theta = vx < 0 ? -h * vx / (r2 + 0.01 * h2) : 0.0;
-      const double Theta = theta * (ci + b_.c + 4 * theta) / (ri + rj);
-      const double inv = inv_ri * b_.inv_rho;
-      const double mf = m * f;
+      V theta = -h * vx / (r2 + eps2);
+      stdx::where(vx >= 0, theta) = 0;
+      const V Theta = theta * (ci + load(CC) + 4 * theta) / (ri + rj);
+      const V inv = inv_ri * inv_rj;
+      const V mf = m * f;
       if constexpr (Force) {
         // (33) with the correction: (T_a + T_b) x_ab / (rho_a rho_b) - Theta x_ab, T = sigma A
-        const double* Tb = b_.T;
-        const double t0 = (T0 + Tb[slot<NT>(0)]) * inv - Theta, t1 = (T1 + Tb[slot<NT>(1)]) * inv,
-                     t2 = (T2 + Tb[slot<NT>(2)]) * inv;
-        const double t3 = (T3 + Tb[slot<NT>(3)]) * inv, t4 = (T4 + Tb[slot<NT>(4)]) * inv - Theta,
-                     t5 = (T5 + Tb[slot<NT>(5)]) * inv;
-        const double t6 = (T6 + Tb[slot<NT>(6)]) * inv, t7 = (T7 + Tb[slot<NT>(7)]) * inv,
-                     t8 = (T8 + Tb[slot<NT>(8)]) * inv - Theta;
+        const V t0 = (Ti[0] + load(TT[slot<NT>(0)])) * inv - Theta, t1 = (Ti[1] + load(TT[slot<NT>(1)])) * inv,
+                t2 = (Ti[2] + load(TT[slot<NT>(2)])) * inv;
+        const V t3 = (Ti[3] + load(TT[slot<NT>(3)])) * inv, t4 = (Ti[4] + load(TT[slot<NT>(4)])) * inv - Theta,
+                t5 = (Ti[5] + load(TT[slot<NT>(5)])) * inv;
+        const V t6 = (Ti[6] + load(TT[slot<NT>(6)])) * inv, t7 = (Ti[7] + load(TT[slot<NT>(7)])) * inv,
+                t8 = (Ti[8] + load(TT[slot<NT>(8)])) * inv - Theta;
         ax += mf * (t0 * dx + t1 * dy + t2 * dz);
         ay += mf * (t3 * dx + t4 * dy + t5 * dz);
         az += mf * (t6 * dx + t7 * dy + t8 * dz);
       }
       if constexpr (Kin) {
-        drho += m * vx * f;                        // (32)
-        dE += 0.5 * mf * (Pi + b_.P) * inv * vx;   // (36), reversible part
-        dEv += 0.5 * mf * Theta * vx;              // (36), viscous heating
+        drho += m * vx * f;                           // (32)
+        dE += 0.5 * mf * (Pi + load(PP)) * inv * vx;  // (36), reversible part
+        dEv += 0.5 * mf * Theta * vx;                 // (36), viscous heating
         // (37): L_kl += (m_b / rho_b) x_ab,k (v_b - v_a)_l f
-        const double wj = m * b_.inv_rho * f;
-        const double wx = wj * dx, wy = wj * dy, wz = wj * dz;
+        const V wj = m * inv_rj * f;
+        const V wx = wj * dx, wy = wj * dy, wz = wj * dz;
         L0 -= wx * dvx, L1 -= wx * dvy, L2 -= wx * dvz;
         L3 -= wy * dvx, L4 -= wy * dvy, L5 -= wy * dvz;
         L6 -= wz * dvx, L7 -= wz * dvy, L8 -= wz * dvz;
@@ -119,11 +154,15 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       }
     }
     if constexpr (Force) {
-      out.dv[0][i] = ax, out.dv[1][i] = ay, out.dv[2][i] = az;
+      out.dv[0][i] = stdx::reduce(ax), out.dv[1][i] = stdx::reduce(ay), out.dv[2][i] = stdx::reduce(az);
     }
     if constexpr (Kin) {
-      double L[9] = {L0, L1, L2, L3, L4, L5, L6, L7, L8};
-      const double Gm[9] = {G0, G1, G2, G1, G4, G5, G2, G5, G8};
+      double L[9] = {stdx::reduce(L0), stdx::reduce(L1), stdx::reduce(L2), stdx::reduce(L3), stdx::reduce(L4),
+                     stdx::reduce(L5), stdx::reduce(L6), stdx::reduce(L7), stdx::reduce(L8)};
+      const double g0 = stdx::reduce(G0), g1 = stdx::reduce(G1), g2 = stdx::reduce(G2), g4 = stdx::reduce(G4),
+                   g5 = stdx::reduce(G5), g8 = stdx::reduce(G8);
+      const double Gm[9] = {g0, g1, g2, g1, g4, g5, g2, g5, g8};
+      double drho_i = stdx::reduce(drho), dE_i = stdx::reduce(dE);
       double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
       if (correction != Correction::none && inverse_moment(Gm, A)) {
         double Lc[9];
@@ -132,12 +171,12 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
         for (int k = 0; k < 9; ++k) L[k] = Lc[k];
         if (correction == Correction::consistent) {  // rates that match the corrected force (header)
           const double divv = L[0] + L[4] + L[8];
-          drho = -ri * divv;
-          dE = -Pi / ri * divv;
+          drho_i = -ri * divv;
+          dE_i = -Pi / ri * divv;
         }
       }
-      out.drho[i] = drho;
-      out.dE[i] = dE + dEv;
+      out.drho[i] = drho_i;
+      out.dE[i] = dE_i + stdx::reduce(dEv);
       for (int k = 0; k < 9; ++k) out.L[k][i] = L[k], out.A[k][i] = A[k];
     }
   }

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include "sph/kernel.hpp"
 #include "sph/kernel_normalisation.hpp"
@@ -132,6 +135,76 @@ TEST(SphSums, NeighbourListHoldsEveryPairWithinTheSupport) {
   EXPECT_FALSE(nl.update(p));
   p.x[1][7] += 0.2 * h;
   EXPECT_TRUE(nl.update(p));
+}
+
+namespace {
+// A disordered block: the lattice jittered, in a shuffled order unless `ordered` (so the windows
+// hold one neighbour each, the worst case), with random velocities, pressures and deviators.
+Particles disordered_block(double h, bool ordered, unsigned seed) {
+  Particles lattice = block(h);
+  std::mt19937_64 rng(seed);
+  std::vector<std::size_t> order(lattice.n);
+  std::iota(order.begin(), order.end(), 0);
+  if (!ordered) std::shuffle(order.begin(), order.end(), rng);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Particles p = lattice;
+  for (std::size_t k = 0; k < p.n; ++k) {
+    const std::size_t i = order[k];
+    for (int d = 0; d < 3; ++d) p.x[d][k] = lattice.x[d][i] + 0.15 * h * u(rng), p.v[d][k] = 50 * u(rng);
+    p.rho[k] = 8000 * (1 + 0.05 * u(rng)), p.P[k] = 1e9 * u(rng), p.c[k] = 4000 * (1 + 0.1 * u(rng));
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) p.S[3 * a + b][k] = p.S[3 * b + a][k] = 1e8 * u(rng);
+  }
+  return p;
+}
+}  // namespace
+
+// The vectorised windows (neighbour_list.hpp, rates.cpp) against the sums (32)-(37) written out
+// pair by pair over the same list.
+TEST(SphSums, WindowedPairSumsEqualThePlainSumOverTheList) {
+  const double h = 1e-3;
+  for (const bool ordered : {true, false}) {
+    const Particles p = disordered_block(h, ordered, 7);
+    NeighbourList nl(0.2 * h);
+    nl.build(p);
+    if (ordered) EXPECT_GT(static_cast<double>(nl.pairs()) / nl.windows(), 2.0);
+    else EXPECT_LT(static_cast<double>(nl.pairs()) / nl.windows(), 1.2);
+    Rates r;
+    r.resize(p.n);
+    compute_rates(p, nl, true, Correction::none, r);
+    const double m = p.mass;
+    double worst_a = 0, worst_rho = 0, worst_E = 0, worst_L = 0;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double a[3] = {0, 0, 0}, drho = 0, dE = 0, L[9] = {0};
+      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+        const std::uint32_t j = nl[k];
+        double dx[3], dv[3];
+        for (int d = 0; d < 3; ++d) dx[d] = p.x[d][i] - p.x[d][j], dv[d] = p.v[d][i] - p.v[d][j];
+        const double rr = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+        const double f = rr < 2 * h ? kernel_f(rr, h) * p.kernel_scale : 0.0;
+        const double vx = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+        const double theta = vx < 0 ? -h * vx / (rr * rr + 0.01 * h * h) : 0.0;
+        const double Theta = theta * (p.c[i] + p.c[j] + 4 * theta) / (p.rho[i] + p.rho[j]);
+        for (int r_ = 0; r_ < 3; ++r_)
+          for (int c = 0; c < 3; ++c) {
+            const double sig = p.S[3 * r_ + c][i] + p.S[3 * r_ + c][j] - (r_ == c ? p.P[i] + p.P[j] : 0.0);
+            a[r_] += m * f * (sig / (p.rho[i] * p.rho[j]) - (r_ == c ? Theta : 0.0)) * dx[c];
+            L[3 * r_ + c] -= m / p.rho[j] * f * dx[r_] * dv[c];
+          }
+        drho += m * vx * f;
+        dE += 0.5 * m * f * ((p.P[i] + p.P[j]) / (p.rho[i] * p.rho[j]) + Theta) * vx;
+      }
+      for (int d = 0; d < 3; ++d) worst_a = std::max(worst_a, std::fabs(r.dv[d][i] - a[d]));
+      worst_rho = std::max(worst_rho, std::fabs(r.drho[i] - drho));
+      worst_E = std::max(worst_E, std::fabs(r.dE[i] - dE));
+      for (int k = 0; k < 9; ++k) worst_L = std::max(worst_L, std::fabs(r.L[k][i] - L[k]));
+    }
+    // scales: a ~ P / (rho h) ~ 1e8 m/s^2, drho ~ rho v / h ~ 4e8, dE ~ P v / (rho h) ~ 6e9, L ~ v / h ~ 5e4
+    EXPECT_LT(worst_a, 1e-12 * 1e8 * 100) << "ordered " << ordered;
+    EXPECT_LT(worst_rho, 1e-12 * 4e8 * 100) << "ordered " << ordered;
+    EXPECT_LT(worst_E, 1e-12 * 6e9 * 100) << "ordered " << ordered;
+    EXPECT_LT(worst_L, 1e-12 * 5e4 * 100) << "ordered " << ordered;
+  }
 }
 
 TEST(RodGeometry, BccCountMassAndGauge) {
