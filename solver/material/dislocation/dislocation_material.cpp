@@ -41,9 +41,11 @@ void rotate_orientation(const double* L, double dt, double* Q) {
 StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, double dt) {
   const SlipSystems& sys = fcc_slip_systems();
   long substeps = 0, unconverged = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : substeps, unconverged)
+#pragma omp parallel reduction(+ : substeps, unconverged)
+  {
+  MaterialPoint mp;  // one per thread: its constructor zeroes 1.3 kB, 3 % of a step when done per particle
+#pragma omp for schedule(dynamic, 256)
   for (std::size_t i = p.first; i < p.last; ++i) {
-    MaterialPoint mp;
     {
       const double tr0 = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;
       for (int k = 0; k < 9; ++k) mp.e0[k] = p.u[k][i] - (k % 4 == 0 ? tr0 : 0.0);
@@ -62,11 +64,14 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
     for (int d = 0; d < kSlipSystems; ++d) {
       mp.rhoD[d] = rhoD_[d][i];
       mp.rhoI[d] = rhoI_[d][i];
-      double QM[9], QT[9];
+      // M_d = Q M0_d Q^T = ((Q b)(Q n) + (Q n)(Q b)) / 2: two rotated vectors instead of two 3x3 products
+      double qb[3], qn[3];
+      for (int a = 0; a < 3; ++a) {
+        qb[a] = Q[3 * a] * sys.b[d][0] + Q[3 * a + 1] * sys.b[d][1] + Q[3 * a + 2] * sys.b[d][2];
+        qn[a] = Q[3 * a] * sys.n[d][0] + Q[3 * a + 1] * sys.n[d][1] + Q[3 * a + 2] * sys.n[d][2];
+      }
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) QT[3 * a + b] = Q[3 * b + a];
-      matmul(Q, sys.M0[d].data(), QM);
-      matmul(QM, QT, mp.M[d]);  // M_d = Q M0_d Q^T
+        for (int b = a; b < 3; ++b) mp.M[d][3 * a + b] = mp.M[d][3 * b + a] = 0.5 * (qb[a] * qn[b] + qn[a] * qb[b]);
     }
     const PlasticResult r = advance_plasticity(prm_, dt, mp);
     substeps += r.substeps;
@@ -77,6 +82,7 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
     for (int k = 0; k < 9; ++k) p.S[k][i] = S[k];
     for (int d = 0; d < kSlipSystems; ++d) rhoD_[d][i] = mp.rhoD[d], rhoI_[d][i] = mp.rhoI[d];
     p.wdot_work[i] = (1 - prm_.eta) * r.work / (p.rho[i] * dt);  // (36), heating part
+  }
   }
   return {substeps, unconverged};
 }
