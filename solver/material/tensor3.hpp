@@ -12,7 +12,9 @@ inline double ddot(const double* a, const double* b) {
   for (int k = 0; k < 9; ++k) s += a[k] * b[k];
   return s;
 }
-inline void matmul(const double* a, const double* b, double* c) {
+// Real: double, or RealV for kLanes particles at once (simd.hpp)
+template <class Real>
+inline void matmul(const Real* a, const Real* b, Real* c) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
 }
@@ -22,17 +24,32 @@ inline double von_mises(const double* S) { return std::sqrt(1.5 * ddot(S, S)); }
 inline double von_mises_strain(const double* w) { return std::sqrt(2.0 / 3.0 * ddot(w, w)); }
 
 // Rate of a co-rotated symmetric tensor: A Rdot + Rdot^T A, with Rdot = (L - L^T)/2 (MODEL.md 5, 9).
-inline void corotation_rate(const double* A, const double* L, double* out) {
-  double R[9], RT[9];
+template <class Real>
+inline void corotation_rate(const Real* A, const Real* L, Real* out) {
+  Real R[9], RT[9];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       R[3 * i + j] = 0.5 * (L[3 * i + j] - L[3 * j + i]);
       RT[3 * j + i] = R[3 * i + j];
     }
-  double AR[9], RTA[9];
+  Real AR[9], RTA[9];
   matmul(A, R, AR);
   matmul(RT, A, RTA);
   for (int k = 0; k < 9; ++k) out[k] = AR[k] + RTA[k];
+}
+
+// u += dt [sym L + u R + R^T u] (5); w co-rotated (9).
+template <class Real>
+inline void corotate_strains(Real* u, Real* w, const Real* L, double dt) {
+  Real ru[9], rw[9];
+  corotation_rate(u, L, ru);
+  corotation_rate(w, L, rw);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const int k = 3 * a + b;
+      u[k] = u[k] + dt * (0.5 * (L[k] + L[3 * b + a]) + ru[k]);
+      w[k] = w[k] + dt * rw[k];
+    }
 }
 
 }  // namespace annsph::material

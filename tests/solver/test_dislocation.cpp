@@ -130,3 +130,86 @@ TEST(DislocationModel, StableWhenTheStepIsFarLongerThanRelaxation) {
   EXPECT_TRUE(std::isfinite(big));
   EXPECT_NEAR(big, small, 0.1 * small);
 }
+
+namespace {
+// Four material points that need very different sub-stepping: at rest, elastic, flowing, and
+// flowing fast at a high mobile density.
+MaterialPoint lane_case(int c) {
+  DislocationParams prm;
+  MaterialPoint p;
+  p.rho = 8930 + 10 * c, p.T = 300 + 50 * c, p.G = shear_modulus(140e9, prm.poisson);
+  double Q[9];
+  random_rotation(11, c, Q);
+  const auto& s = fcc_slip_systems();
+  for (int d = 0; d < kSlipSystems; ++d) {
+    p.rhoD[d] = c == 3 ? 1e13 : 1e11, p.rhoI[d] = 1e13;
+    double QM[9], Qt[9];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
+    matmul(Q, s.M0[d].data(), QM);
+    matmul(QM, Qt, p.M[d]);
+  }
+  return p;
+}
+constexpr double lane_rate[4] = {0, 1e2, 1e5, 1e6};
+}  // namespace
+
+// The solver runs the model kLanes particles at a time (material/simd.hpp): each lane must follow
+// its own sub-steps, match the one-point model, and not depend on its neighbours in the block.
+TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
+  const DislocationParams prm;
+  const double dt = 2e-8;
+  MaterialPoint one[4];
+  MaterialPointT<RealV> block, swapped;  // swapped: the same points in reverse lane order
+  for (int c = 0; c < 4; ++c) one[c] = lane_case(c);
+  auto to_lanes = [&](MaterialPointT<RealV>& b, bool reverse) {
+    auto lane = [&](auto member) { return RealV([&](auto l) { return member(one[reverse ? 3 - l : l]); }); };
+    b.rho = lane([](const MaterialPoint& p) { return p.rho; });
+    b.T = lane([](const MaterialPoint& p) { return p.T; });
+    b.G = lane([](const MaterialPoint& p) { return p.G; });
+    for (int d = 0; d < kSlipSystems; ++d) {
+      b.rhoD[d] = lane([d](const MaterialPoint& p) { return p.rhoD[d]; });
+      b.rhoI[d] = lane([d](const MaterialPoint& p) { return p.rhoI[d]; });
+      for (int k = 0; k < 9; ++k) b.M[d][k] = lane([d, k](const MaterialPoint& p) { return p.M[d][k]; });
+    }
+  };
+  to_lanes(block, false);
+  to_lanes(swapped, true);
+  double substeps_scalar[4] = {0, 0, 0, 0}, substeps_block[4] = {0, 0, 0, 0};
+  for (int step = 1; step <= 50; ++step) {
+    for (int c = 0; c < 4; ++c) {
+      const double eps = lane_rate[c] * dt * step;
+      const double e[9] = {eps / 2, 0, 0, 0, eps / 2, 0, 0, 0, -eps};
+      for (int k = 0; k < 9; ++k) one[c].e0[k] = one[c].e[k], one[c].e[k] = e[k];
+      substeps_scalar[c] += advance_plasticity(prm, dt, one[c]).substeps;
+    }
+    for (auto* b : {&block, &swapped}) {
+      const bool rev = b == &swapped;
+      for (int k = 0; k < 9; ++k) {
+        b->e0[k] = b->e[k];
+        b->e[k] = RealV([&](auto l) {
+          const int c = rev ? 3 - l : l;
+          const double eps = lane_rate[c] * dt * step;
+          return k == 8 ? -eps : (k == 0 || k == 4 ? eps / 2 : 0.0);
+        });
+      }
+    }
+    const auto r = advance_plasticity(prm, dt, block);
+    advance_plasticity(prm, dt, swapped);
+    for (int c = 0; c < 4; ++c) substeps_block[c] += r.substeps[c];
+  }
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(substeps_block[c], substeps_scalar[c]) << "case " << c;
+    for (int k = 0; k < 9; ++k) {
+      EXPECT_NEAR(block.w[k][c], one[c].w[k], 1e-12 + 1e-10 * std::fabs(one[c].w[k])) << "case " << c;
+      EXPECT_EQ(block.w[k][c], swapped.w[k][3 - c]) << "case " << c;  // bit for bit, whatever the lane
+    }
+    for (int d = 0; d < kSlipSystems; ++d) {
+      EXPECT_NEAR(block.rhoD[d][c], one[c].rhoD[d], 1e-10 * one[c].rhoD[d]) << "case " << c;
+      EXPECT_EQ(block.rhoD[d][c], swapped.rhoD[d][3 - c]) << "case " << c;
+    }
+  }
+  EXPECT_EQ(substeps_scalar[0], 50);       // at rest: one sub-step a step
+  EXPECT_GT(substeps_scalar[3], 5 * 50);  // the fast lane sub-steps while the others wait
+  EXPECT_GT(std::fabs(one[3].w[8]), 1e-4);
+}

@@ -1,5 +1,6 @@
 #include "dislocation_material.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "../tensor3.hpp"
@@ -22,50 +23,62 @@ void DislocationMaterial::initialise(sph::Particles& p, std::uint64_t seed) {
 
 namespace {
 // Q <- exp(-R dt) Q, with R = (L - L^T)/2 (Rodrigues): keeps Q orthogonal (MODEL.md 12).
-void rotate_orientation(const double* L, double dt, double* Q) {
-  const double wx = 0.5 * (L[5] - L[7]), wy = 0.5 * (L[6] - L[2]), wz = 0.5 * (L[1] - L[3]);
+template <class Real>
+void rotate_orientation(const Real* L, double dt, Real* Q) {
+  using std::cos, std::sin, std::sqrt, stdx::cos, stdx::sin, stdx::sqrt;
+  const Real wx = 0.5 * (L[5] - L[7]), wy = 0.5 * (L[6] - L[2]), wz = 0.5 * (L[1] - L[3]);
   // R = [[0, wz, -wy], [-wz, 0, wx], [wy, -wx, 0]]; A = -R dt
-  double A[9] = {0, -wz * dt, wy * dt, wz * dt, 0, -wx * dt, -wy * dt, wx * dt, 0};
-  const double th = std::sqrt(wx * wx + wy * wy + wz * wz) * dt;
-  double E[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, A2[9];
+  const Real zero = 0;
+  const Real A[9] = {zero, -wz * dt, wy * dt, wz * dt, zero, -wx * dt, -wy * dt, wx * dt, zero};
+  const Real th = sqrt(wx * wx + wy * wy + wz * wz) * dt;
+  Real A2[9];
   matmul(A, A, A2);
-  const double s = th > 1e-8 ? std::sin(th) / th : 1 - th * th / 6;
-  const double c = th > 1e-8 ? (1 - std::cos(th)) / (th * th) : 0.5 - th * th / 24;
-  for (int k = 0; k < 9; ++k) E[k] += s * A[k] + c * A2[k];
-  double out[9];
+  const Mask<Real> finite = th > 1e-8;
+  const Real ths = select(finite, th, Real(1));  // the series below where th is tiny, and no 0/0
+  const Real s = select(finite, sin(ths) / ths, 1 - th * th / 6);
+  const Real c = select(finite, (1 - cos(ths)) / (ths * ths), 0.5 - th * th / 24);
+  Real E[9];
+  for (int k = 0; k < 9; ++k) E[k] = (k % 4 == 0 ? 1.0 : 0.0) + s * A[k] + c * A2[k];
+  Real out[9];
   matmul(E, Q, out);
   for (int k = 0; k < 9; ++k) Q[k] = out[k];
 }
 }  // namespace
 
+// kLanes consecutive particles at a time (material/simd.hpp); the last block of a rank's range
+// may be partial. A block's lanes take their own number of plasticity sub-steps.
 StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, double dt) {
   const SlipSystems& sys = fcc_slip_systems();
+  const std::size_t blocks = (p.last - p.first + kLanes - 1) / kLanes;
   long substeps = 0, unconverged = 0;
 #pragma omp parallel reduction(+ : substeps, unconverged)
   {
-  MaterialPoint mp;  // one per thread: its constructor zeroes 1.3 kB, 3 % of a step when done per particle
-#pragma omp for schedule(dynamic, 256)
-  for (std::size_t i = p.first; i < p.last; ++i) {
+  MaterialPointT<RealV> mp;  // one per thread: it is large (1.3 kB a lane)
+#pragma omp for schedule(dynamic, 64)
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const std::size_t i = p.first + blk * kLanes;
+    const int n = static_cast<int>(std::min<std::size_t>(kLanes, p.last - i));
+    const auto ld = [&](const sph::Field& f) { return load(f, i, n); };
+    RealV u[9], w[9], Li[9], Q[9];
+    for (int k = 0; k < 9; ++k) u[k] = ld(p.u[k]), w[k] = ld(p.w[k]), Li[k] = ld(L[k]), Q[k] = ld(Q_[k]);
     {
-      const double tr0 = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;
-      for (int k = 0; k < 9; ++k) mp.e0[k] = p.u[k][i] - (k % 4 == 0 ? tr0 : 0.0);
+      const RealV tr0 = (u[0] + u[4] + u[8]) / 3;
+      for (int k = 0; k < 9; ++k) mp.e0[k] = k % 4 == 0 ? u[k] - tr0 : u[k];
     }
-    advance_strain_and_rotate(p, L, dt, i);
-    double Li[9], Q[9];
-    for (int k = 0; k < 9; ++k) Li[k] = L[k][i], Q[k] = Q_[k][i];
+    corotate_strains(u, w, Li, dt);
     rotate_orientation(Li, dt, Q);
-    for (int k = 0; k < 9; ++k) Q_[k][i] = Q[k];
-    mp.rho = p.rho[i];
-    mp.T = p.T[i];
+    for (int k = 0; k < 9; ++k) store(Q_[k], i, n, Q[k]), store(p.u[k], i, n, u[k]);
+    mp.rho = ld(p.rho);
+    mp.T = ld(p.T);
     mp.divv = Li[0] + Li[4] + Li[8];
-    mp.G = shear_modulus(p.K[i], prm_.poisson);
-    const double tr = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;
-    for (int k = 0; k < 9; ++k) mp.e[k] = p.u[k][i] - (k % 4 == 0 ? tr : 0.0), mp.w[k] = p.w[k][i];
+    mp.G = shear_modulus(ld(p.K), prm_.poisson);
+    const RealV tr = (u[0] + u[4] + u[8]) / 3;
+    for (int k = 0; k < 9; ++k) mp.e[k] = k % 4 == 0 ? u[k] - tr : u[k], mp.w[k] = w[k];
     for (int d = 0; d < kSlipSystems; ++d) {
-      mp.rhoD[d] = rhoD_[d][i];
-      mp.rhoI[d] = rhoI_[d][i];
+      mp.rhoD[d] = ld(rhoD_[d]);
+      mp.rhoI[d] = ld(rhoI_[d]);
       // M_d = Q M0_d Q^T = ((Q b)(Q n) + (Q n)(Q b)) / 2: two rotated vectors instead of two 3x3 products
-      double qb[3], qn[3];
+      RealV qb[3], qn[3];
       for (int a = 0; a < 3; ++a) {
         qb[a] = Q[3 * a] * sys.b[d][0] + Q[3 * a + 1] * sys.b[d][1] + Q[3 * a + 2] * sys.b[d][2];
         qn[a] = Q[3 * a] * sys.n[d][0] + Q[3 * a + 1] * sys.n[d][1] + Q[3 * a + 2] * sys.n[d][2];
@@ -73,15 +86,13 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
       for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) mp.M[d][3 * a + b] = mp.M[d][3 * b + a] = 0.5 * (qb[a] * qn[b] + qn[a] * qb[b]);
     }
-    const PlasticResult r = advance_plasticity(prm_, dt, mp);
-    substeps += r.substeps;
-    unconverged += !r.converged;
-    for (int k = 0; k < 9; ++k) p.w[k][i] = mp.w[k];
-    double S[9];
+    const PlasticResultT<RealV> r = advance_plasticity(prm_, dt, mp);
+    for (int l = 0; l < n; ++l) substeps += static_cast<long>(r.substeps[l]), unconverged += !r.converged[l];
+    RealV S[9];
     stress_deviator(mp, S);
-    for (int k = 0; k < 9; ++k) p.S[k][i] = S[k];
-    for (int d = 0; d < kSlipSystems; ++d) rhoD_[d][i] = mp.rhoD[d], rhoI_[d][i] = mp.rhoI[d];
-    p.wdot_work[i] = (1 - prm_.eta) * r.work / (p.rho[i] * dt);  // (36), heating part
+    for (int k = 0; k < 9; ++k) store(p.w[k], i, n, mp.w[k]), store(p.S[k], i, n, S[k]);
+    for (int d = 0; d < kSlipSystems; ++d) store(rhoD_[d], i, n, mp.rhoD[d]), store(rhoI_[d], i, n, mp.rhoI[d]);
+    store(p.wdot_work, i, n, (1 - prm_.eta) * r.work / (mp.rho * dt));  // (36), heating part
   }
   }
   return {substeps, unconverged};

@@ -5,6 +5,7 @@
 // sub-steps whose size keeps each plastic strain increment a small fraction of the elastic
 // strain and each density change a small fraction of the density, so it stays stable and
 // accurate when the step is far longer than the plastic relaxation time.
+#include "../simd.hpp"
 #include "slip_systems.hpp"
 
 namespace annsph::material {
@@ -28,27 +29,37 @@ struct DislocationParams {  // Table 1 (MODEL.md 5), SI
   int max_substeps = 200000;
 };
 
-struct MaterialPoint {
-  double rho = 0, T = 0, divv = 0, G = 0;   // kg/m^3, K, 1/s, Pa
-  double e0[9] = {0};                       // deviatoric total strain dev(u) at the start of the step
-  double e[9] = {0};                        // ... and at its end; sub-steps follow the straight path
-  double w[9] = {0};                        // plastic strain, evolves
-  double rhoD[kSlipSystems] = {0}, rhoI[kSlipSystems] = {0};
-  double M[kSlipSystems][9] = {{0}};        // orientation tensors in the sample frame
+// One material point (Real = double), or kLanes of them side by side (Real = RealV, simd.hpp).
+template <class Real>
+struct MaterialPointT {
+  Real rho = 0, T = 0, divv = 0, G = 0;   // kg/m^3, K, 1/s, Pa
+  Real e0[9] = {};                        // deviatoric total strain dev(u) at the start of the step
+  Real e[9] = {};                         // ... and at its end; sub-steps follow the straight path
+  Real w[9] = {};                         // plastic strain, evolves
+  Real rhoD[kSlipSystems] = {}, rhoI[kSlipSystems] = {};
+  Real M[kSlipSystems][9] = {};           // orientation tensors in the sample frame
 };
+using MaterialPoint = MaterialPointT<double>;
 
-struct PlasticResult {
-  double work = 0;    // J/m^3: integral of S : wdot over the step
-  int substeps = 0;
-  bool converged = true;  // false: max_substeps reached
+template <class Real>
+struct PlasticResultT {
+  Real work = 0;      // J/m^3: integral of S : wdot over the step
+  Real substeps = 0;  // counted as Real so that each lane keeps its own
+  Mask<Real> converged = Mask<Real>(true);  // false: max_substeps reached
 };
+using PlasticResult = PlasticResultT<double>;
 
-double burgers_vector(double rho, double atom_mass);  // (13)
-double shear_modulus(double K, double poisson);       // (8)
+template <class Real>
+Real burgers_vector(const Real& rho, double atom_mass);  // (13)
+template <class Real>
+Real shear_modulus(const Real& K, double poisson);       // (8)
 
 // Stress deviator (7) for the point's strains at the end of the step.
-void stress_deviator(const MaterialPoint& p, double* S);
+template <class Real>
+void stress_deviator(const MaterialPointT<Real>& p, Real* S);
 
-PlasticResult advance_plasticity(const DislocationParams& prm, double dt, MaterialPoint& p);
+// Sub-steps are chosen per lane; a lane that has reached dt waits with a zero sub-step.
+template <class Real>
+PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt, MaterialPointT<Real>& p);
 
 }  // namespace annsph::material

@@ -5,21 +5,36 @@
 // form for t cancels catastrophically for small zeta, so t comes from Newton's method started
 // above the root (monotone convergence, as f is convex and increasing for t > 0).
 #include <cmath>
+#include <type_traits>
+
+#include "../simd.hpp"
 
 namespace annsph::material {
 
-// Returns V / c_t for the dimensionless drive zeta = F_eff / (c_t B); |result| < 1.
-inline double dislocation_velocity_ratio(double zeta) {
-  const double z = std::fabs(zeta);
-  if (z == 0) return 0.0;
-  double t = z < 1 ? z : std::cbrt(z);
-  for (int it = 0; it < 60; ++it) {
-    const double dt = (t * t * t + t - z) / (3 * t * t + 1);
-    t -= dt;
-    if (dt <= 1e-16 * t) break;
+// Returns V / c_t for the dimensionless drive zeta = F_eff / (c_t B); |result| < 1. Real: double
+// or RealV (material/simd.hpp).
+template <class Real>
+  requires std::is_same_v<Real, double> || std::is_same_v<Real, RealV>
+Real dislocation_velocity_ratio(const Real& zeta) {
+  using std::cbrt, std::copysign, std::fabs, std::min, std::sqrt;
+  using stdx::cbrt, stdx::copysign, stdx::fabs, stdx::min, stdx::sqrt;
+  const Real z = fabs(zeta);
+  const Mask<Real> zero = z == 0;
+  Mask<Real> active = !zero;
+  if (!any(active)) return Real(0);  // below the threshold in every lane: the common, elastic case
+  const Real zs = select(zero, Real(1), z);  // zero drive: no velocity, and no 0/0 on the way
+  const Mask<Real> large = zs >= 1;
+  Real t = zs;
+  if (any(large)) t = select(large, cbrt(zs), zs);  // cbrt is the costliest call here: only when needed
+  for (int it = 0; it < 60 && any(active); ++it) {
+    const Real dt = (t * t * t + t - zs) / (3 * t * t + 1);
+    t = select(active, t - dt, t);
+    active = active && !(dt <= 1e-16 * t);
   }
-  const double u = t * std::sqrt(t / z);
-  return std::copysign(std::min(u, 1.0 - 1e-16), zeta);
+  const Real u = min(t * sqrt(t / zs), Real(1.0 - 1e-16));
+  return select(zero, Real(0), copysign(u, zeta));
 }
+
+inline double dislocation_velocity_ratio(double zeta) { return dislocation_velocity_ratio<double>(zeta); }
 
 }  // namespace annsph::material
