@@ -21,14 +21,17 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     for (const std::uint32_t i : active) lo[d] = std::min(lo[d], x_copy[d][i]), hi[d] = std::max(hi[d], x_copy[d][i]);
   }
   if (active.empty()) lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;
+  // cells half the cutoff wide, searched two cells out: 42 % fewer candidates than cells of rc
+  const double cs = 0.5 * rc;
   int nc[3];
-  for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / rc) + 1);
+  for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / cs) + 1);
   const long ncells = static_cast<long>(nc[0]) * nc[1] * nc[2];
   if (ncells > 200'000'000) throw std::runtime_error("neighbour search: particles spread over an absurd volume");
   auto cell_of = [&](std::size_t i, int c[3]) {
-    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((x_copy[d][i] - lo[d]) / rc));
+    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((x_copy[d][i] - lo[d]) / cs));
   };
-  // counting sort of particles into cells (deterministic order)
+  // counting sort of particles into cells (deterministic order), positions copied in cell order
+  // so that the candidate loop reads memory contiguously
   const std::size_t na = active.size();
   std::vector<std::uint32_t> cell_start(ncells + 1, 0), cell_items(na);
   std::vector<long> cell_index(na);
@@ -43,37 +46,48 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t a = 0; a < na; ++a) cell_items[fill[cell_index[a]]++] = active[a];
   }
-  auto visit = [&](std::size_t i, auto&& emit) {
+  std::vector<double> cx_(na), cy_(na), cz_(na);
+  for (std::size_t k = 0; k < na; ++k)
+    cx_[k] = x_copy[0][cell_items[k]], cy_[k] = x_copy[1][cell_items[k]], cz_[k] = x_copy[2][cell_items[k]];
+  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out) {
     int c[3];
     cell_of(i, c);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= nc[0] || cy >= nc[1] || cz >= nc[2]) continue;
-          const long cc = (static_cast<long>(cz) * nc[1] + cy) * nc[0] + cx;
-          for (std::uint32_t k = cell_start[cc]; k < cell_start[cc + 1]; ++k) {
-            const std::uint32_t j = cell_items[k];
-            if (j == i) continue;
-            const double dxv = x_copy[0][i] - x_copy[0][j], dyv = x_copy[1][i] - x_copy[1][j], dzv = x_copy[2][i] - x_copy[2][j];
-            if (dxv * dxv + dyv * dyv + dzv * dzv < rc2) emit(j);
-          }
+    const double xi = x_copy[0][i], yi = x_copy[1][i], zi = x_copy[2][i];
+    for (int dz = -2; dz <= 2; ++dz)
+      for (int dy = -2; dy <= 2; ++dy) {
+        const int cy = c[1] + dy, cz = c[2] + dz;
+        if (cy < 0 || cz < 0 || cy >= nc[1] || cz >= nc[2]) continue;
+        // a row of up to five cells along x is one contiguous range of cell_items
+        const int x0 = std::max(0, c[0] - 2), x1 = std::min(nc[0] - 1, c[0] + 2);
+        const long row = (static_cast<long>(cz) * nc[1] + cy) * nc[0];
+        for (std::uint32_t k = cell_start[row + x0]; k < cell_start[row + x1 + 1]; ++k) {
+          const double dxv = xi - cx_[k], dyv = yi - cy_[k], dzv = zi - cz_[k];
+          if (dxv * dxv + dyv * dyv + dzv * dzv < rc2 && cell_items[k] != i) out.push_back(cell_items[k]);
         }
+      }
   };
+  // one search per particle into a per-thread buffer, then copied into place: each thread's
+  // static chunk is one contiguous range of particles
   offset_.assign(n + 1, 0);  // particles other ranks own get empty lists
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = p.first; i < p.last; ++i) {
-    std::uint32_t count = 0;
-    visit(i, [&](std::uint32_t) { ++count; });
-    offset_[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-  index_.resize(offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = p.first; i < p.last; ++i) {
-    std::uint32_t k = offset_[i];
-    visit(i, [&](std::uint32_t j) { index_[k++] = j; });
-    std::sort(index_.begin() + offset_[i], index_.begin() + offset_[i + 1]);
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> mine;
+    std::size_t my_first = n;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = p.first; i < p.last; ++i) {
+      if (my_first == n) my_first = i;
+      const std::size_t start = mine.size();
+      visit(i, mine);
+      std::sort(mine.begin() + start, mine.end());
+      offset_[i + 1] = static_cast<std::uint32_t>(mine.size() - start);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+      index_.resize(offset_[n]);
+    }
+    if (my_first != n) std::copy(mine.begin(), mine.end(), index_.begin() + offset_[my_first]);
   }
   // windows: greedy over the sorted list, each window starting at the first neighbour not yet covered
   auto for_windows = [&](std::size_t i, auto&& emit) {

@@ -77,7 +77,7 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // non-neighbours and pairs beyond 2h get f = 0, and every contribution carries f); each lane
 // accumulates its own partial sums, added at the end. The order of every sum is fixed by the
 // particle's windows, so the result does not depend on the thread or rank count.
-template <bool Force, bool Kin, int NT>
+template <bool Force, bool Kin, bool Moment, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
@@ -141,30 +141,31 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
         az += mf * (t6 * dx + t7 * dy + t8 * dz);
       }
       if constexpr (Kin) {
-        drho += m * vx * f;                           // (32)
+        drho += vx * f;                               // (32), times m below
         dE += 0.5 * mf * (Pi + load(PP)) * inv * vx;  // (36), reversible part
         dEv += 0.5 * mf * Theta * vx;                 // (36), viscous heating
         // (37): L_kl += (m_b / rho_b) x_ab,k (v_b - v_a)_l f
-        const V wj = m * inv_rj * f;
+        const V wj = inv_rj * f;  // times m below
         const V wx = wj * dx, wy = wj * dy, wz = wj * dz;
         L0 -= wx * dvx, L1 -= wx * dvy, L2 -= wx * dvz;
         L3 -= wy * dvx, L4 -= wy * dvy, L5 -= wy * dvz;
         L6 -= wz * dvx, L7 -= wz * dvy, L8 -= wz * dvz;
-        G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
+        if constexpr (Moment) G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
       }
     }
     if constexpr (Force) {
       out.dv[0][i] = stdx::reduce(ax), out.dv[1][i] = stdx::reduce(ay), out.dv[2][i] = stdx::reduce(az);
     }
     if constexpr (Kin) {
-      double L[9] = {stdx::reduce(L0), stdx::reduce(L1), stdx::reduce(L2), stdx::reduce(L3), stdx::reduce(L4),
-                     stdx::reduce(L5), stdx::reduce(L6), stdx::reduce(L7), stdx::reduce(L8)};
-      const double g0 = stdx::reduce(G0), g1 = stdx::reduce(G1), g2 = stdx::reduce(G2), g4 = stdx::reduce(G4),
-                   g5 = stdx::reduce(G5), g8 = stdx::reduce(G8);
+      double L[9] = {m * stdx::reduce(L0), m * stdx::reduce(L1), m * stdx::reduce(L2),
+                     m * stdx::reduce(L3), m * stdx::reduce(L4), m * stdx::reduce(L5),
+                     m * stdx::reduce(L6), m * stdx::reduce(L7), m * stdx::reduce(L8)};
+      const double g0 = m * stdx::reduce(G0), g1 = m * stdx::reduce(G1), g2 = m * stdx::reduce(G2),
+                   g4 = m * stdx::reduce(G4), g5 = m * stdx::reduce(G5), g8 = m * stdx::reduce(G8);
       const double Gm[9] = {g0, g1, g2, g1, g4, g5, g2, g5, g8};
-      double drho_i = stdx::reduce(drho), dE_i = stdx::reduce(dE);
+      double drho_i = m * stdx::reduce(drho), dE_i = stdx::reduce(dE);
       double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-      if (correction != Correction::none && inverse_moment(Gm, A)) {
+      if (Moment && inverse_moment(Gm, A)) {
         double Lc[9];
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) Lc[3 * r + c] = A[3 * r] * L[c] + A[3 * r + 1] * L[3 + c] + A[3 * r + 2] * L[6 + c];
@@ -182,6 +183,14 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   }
 }
 
+
+// The pass with or without the moment sums G, as the correction requires.
+template <bool Force, bool Kin, int NT>
+void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
+               Rates& out) {
+  if (Kin && correction != Correction::none) pair_pass<Force, Kin, true>(p, nl, correction, pd, out);
+  else pair_pass<Force, Kin, false>(p, nl, correction, pd, out);
+}
 
 // The forces (and, with Kin, the kinematic sums in the same pass), on the record the correction needs.
 template <bool Kin>
