@@ -76,7 +76,9 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // of kWindow consecutive indices (neighbour_list.hpp), computed as one SIMD vector (the lanes of
 // non-neighbours and pairs beyond 2h get f = 0, and every contribution carries f); each lane
 // accumulates its own partial sums, added at the end. The order of every sum is fixed by the
-// particle's windows, so the result does not depend on the thread or rank count.
+// particle's windows, so the result does not depend on the thread or rank count. Moment adds the
+// sums of G that a gradient correction needs (6 accumulators the default does without); the mass
+// multiplies the sums of (32) and (37) once, after the loop.
 template <bool Force, bool Kin, bool Moment, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
