@@ -49,22 +49,45 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   std::vector<double> cx_(na), cy_(na), cz_(na);
   for (std::size_t k = 0; k < na; ++k)
     cx_[k] = x_copy[0][cell_items[k]], cy_[k] = x_copy[1][cell_items[k]], cz_[k] = x_copy[2][cell_items[k]];
+  // Appends i's neighbours to out. Branch-free: every candidate is written and the count advances
+  // only for a neighbour (a quarter of the candidates pass, at random: a branch would mispredict).
   auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out) {
     int c[3];
     cell_of(i, c);
     const double xi = x_copy[0][i], yi = x_copy[1][i], zi = x_copy[2][i];
+    const int x0 = std::max(0, c[0] - 2), x1 = std::min(nc[0] - 1, c[0] + 2);
     for (int dz = -2; dz <= 2; ++dz)
       for (int dy = -2; dy <= 2; ++dy) {
         const int cy = c[1] + dy, cz = c[2] + dz;
         if (cy < 0 || cz < 0 || cy >= nc[1] || cz >= nc[2]) continue;
         // a row of up to five cells along x is one contiguous range of cell_items
-        const int x0 = std::max(0, c[0] - 2), x1 = std::min(nc[0] - 1, c[0] + 2);
         const long row = (static_cast<long>(cz) * nc[1] + cy) * nc[0];
-        for (std::uint32_t k = cell_start[row + x0]; k < cell_start[row + x1 + 1]; ++k) {
+        const std::uint32_t kb = cell_start[row + x0], ke = cell_start[row + x1 + 1];
+        std::size_t count = out.size();
+        out.resize(count + (ke - kb));
+        std::uint32_t* o = out.data();
+        for (std::uint32_t k = kb; k < ke; ++k) {
           const double dxv = xi - cx_[k], dyv = yi - cy_[k], dzv = zi - cz_[k];
-          if (dxv * dxv + dyv * dyv + dzv * dzv < rc2 && cell_items[k] != i) out.push_back(cell_items[k]);
+          o[count] = cell_items[k];
+          count += (dxv * dxv + dyv * dyv + dzv * dzv < rc2) & (cell_items[k] != i);
         }
+        out.resize(count);
       }
+  };
+  // Sorts a particle's new list. Lattice-ordered particles have their neighbours within a few
+  // thousand indices, so a bitmap over that range orders them in linear time (a comparison sort's
+  // branches mispredict); anything wider falls back to std::sort.
+  auto sort_list = [](std::uint32_t* b, std::uint32_t* e, std::vector<std::uint64_t>& bits) {
+    if (e - b < 2) return;
+    const auto [lo, hi] = std::minmax_element(b, e);
+    const std::uint32_t base = *lo, span = *hi - *lo + 1;
+    if (span > 1u << 16) return std::sort(b, e);
+    bits.assign((span + 63) / 64, 0);
+    for (const std::uint32_t* q = b; q != e; ++q) bits[(*q - base) >> 6] |= std::uint64_t{1} << ((*q - base) & 63);
+    std::uint32_t* o = b;
+    for (std::size_t w = 0; w < bits.size(); ++w)
+      for (std::uint64_t word = bits[w]; word; word &= word - 1)
+        *o++ = base + static_cast<std::uint32_t>(64 * w + static_cast<unsigned>(__builtin_ctzll(word)));
   };
   // one search per particle into a per-thread buffer, then copied into place: each thread's
   // static chunk is one contiguous range of particles
@@ -72,13 +95,14 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
 #pragma omp parallel
   {
     std::vector<std::uint32_t> mine;
+    std::vector<std::uint64_t> bits;
     std::size_t my_first = n;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = p.first; i < p.last; ++i) {
       if (my_first == n) my_first = i;
       const std::size_t start = mine.size();
       visit(i, mine);
-      std::sort(mine.begin() + start, mine.end());
+      sort_list(mine.data() + start, mine.data() + mine.size(), bits);
       offset_[i + 1] = static_cast<std::uint32_t>(mine.size() - start);
     }
 #pragma omp barrier
