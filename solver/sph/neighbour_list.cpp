@@ -1,6 +1,7 @@
 #include "neighbour_list.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -87,7 +88,7 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     std::uint32_t* o = b;
     for (std::size_t w = 0; w < bits.size(); ++w)
       for (std::uint64_t word = bits[w]; word; word &= word - 1)
-        *o++ = base + static_cast<std::uint32_t>(64 * w + static_cast<unsigned>(__builtin_ctzll(word)));
+        *o++ = base + static_cast<std::uint32_t>(64 * w + static_cast<unsigned>(std::countr_zero(word)));
   };
   // one search per particle into a per-thread buffer, then copied into place: each thread's
   // static chunk is one contiguous range of particles
