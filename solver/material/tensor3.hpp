@@ -7,12 +7,13 @@ namespace annsph::material {
 using T9 = double[9];
 
 inline double trace(const double* a) { return a[0] + a[4] + a[8]; }
-inline double ddot(const double* a, const double* b) {
-  double s = 0;
-  for (int k = 0; k < 9; ++k) s += a[k] * b[k];
+// Real: double, or RealV for kLanes particles at once (simd.hpp)
+template <class Real>
+inline Real ddot(const Real* a, const Real* b) {
+  Real s = a[0] * b[0];
+  for (int k = 1; k < 9; ++k) s += a[k] * b[k];
   return s;
 }
-// Real: double, or RealV for kLanes particles at once (simd.hpp)
 template <class Real>
 inline void matmul(const Real* a, const Real* b, Real* c) {
   for (int i = 0; i < 3; ++i)

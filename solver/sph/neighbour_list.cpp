@@ -47,9 +47,9 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t a = 0; a < na; ++a) cell_items[fill[cell_index[a]]++] = active[a];
   }
-  std::vector<double> cx_(na), cy_(na), cz_(na);
+  std::vector<double> cell_x(na), cell_y(na), cell_z(na);
   for (std::size_t k = 0; k < na; ++k)
-    cx_[k] = x_copy[0][cell_items[k]], cy_[k] = x_copy[1][cell_items[k]], cz_[k] = x_copy[2][cell_items[k]];
+    cell_x[k] = x_copy[0][cell_items[k]], cell_y[k] = x_copy[1][cell_items[k]], cell_z[k] = x_copy[2][cell_items[k]];
   // Appends i's neighbours to out. Branch-free: every candidate is written and the count advances
   // only for a neighbour (a quarter of the candidates pass, at random: a branch would mispredict).
   auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out) {
@@ -68,7 +68,7 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
         out.resize(count + (ke - kb));
         std::uint32_t* o = out.data();
         for (std::uint32_t k = kb; k < ke; ++k) {
-          const double dxv = xi - cx_[k], dyv = yi - cy_[k], dzv = zi - cz_[k];
+          const double dxv = xi - cell_x[k], dyv = yi - cell_y[k], dzv = zi - cell_z[k];
           o[count] = cell_items[k];
           count += (dxv * dxv + dyv * dyv + dzv * dzv < rc2) & (cell_items[k] != i);
         }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../tensor3.hpp"
 #include "velocity.hpp"
 
 namespace annsph::material {
@@ -22,15 +23,6 @@ template <class Real>
 void stress_deviator(const MaterialPointT<Real>& p, Real* S) {
   for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (p.e[k] - p.w[k]);
 }
-
-namespace {
-template <class Real>
-Real ddot9(const Real* a, const Real* b) {
-  Real s = a[0] * b[0];
-  for (int k = 1; k < 9; ++k) s += a[k] * b[k];
-  return s;
-}
-}  // namespace
 
 template <class Real>
 PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt, MaterialPointT<Real>& p) {
@@ -64,7 +56,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
     const Real threshold = 0.5 * b * Ys;
     Real wdot[9] = {}, dD[kSlipSystems], dI[kSlipSystems];
     for (int d = 0; d < kSlipSystems; ++d) {
-      const Real F = b * ddot9(p.M[d], S);  // (17)
+      const Real F = b * ddot(p.M[d], S);  // (17)
       const Real Feff = select(fabs(F) > threshold, F - copysign(threshold, F), Real(0));  // (15)
       const Real V = ct * dislocation_velocity_ratio(Real(Feff / (ct * B)));               // (14)
       const Real rD = p.rhoD[d], rI = p.rhoI[d];
@@ -95,7 +87,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
     h = select(active, h, Real(0));                    // and in lanes stopped at the sub-step cap
     strain_at(t + h, p.e);
     stress_deviator(p, S);
-    res.work += ddot9(S, wdot) * h;
+    res.work += ddot(S, wdot) * h;
     for (int k = 0; k < 9; ++k) p.w[k] += wdot[k] * h;
     for (int d = 0; d < kSlipSystems; ++d) {
       p.rhoD[d] = max(p.rhoD[d] + dD[d] * h, Real(0));
