@@ -52,6 +52,7 @@ add_custom_target(annsph_git_commit
           -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/annsph_git_commit.h)
 
+add_subdirectory(common)
 add_subdirectory(eos)
 add_subdirectory(md)
 add_subdirectory(trainer)

@@ -1,16 +1,4 @@
-# annsph_common: what every stage shares that is not the EOS (errors, validated JSON,
-# atomic writes, HDF5, provenance). annsph_eos: the ANN EOS value type and its file format.
-find_package(OpenSSL REQUIRED)
-
-add_library(annsph_common STATIC
-  common/error.cpp common/atomic_file.cpp common/json_reader.cpp common/provenance.cpp
-  common/hdf5_io.cpp)
-target_include_directories(annsph_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HDF5_INCLUDE_DIRS})
-target_link_libraries(annsph_common PUBLIC annsph_flags nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
-                      PRIVATE OpenSSL::Crypto)
-target_include_directories(annsph_common PRIVATE ${CMAKE_BINARY_DIR}/generated)
-add_dependencies(annsph_common annsph_git_commit)
-
+# annsph_eos: the ANN EOS value type and its file format.
 add_library(annsph_eos STATIC
   src/ann_net.cpp src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/ann_eos.cpp src/inverse.cpp)
 target_include_directories(annsph_eos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
