@@ -7,25 +7,25 @@
 
 namespace annsph::measure {
 
+std::array<double, 2> axis_of(std::span<const double> x, std::span<const double> y) {
+  if (x.empty()) return {0, 0};
+  const double n = static_cast<double>(x.size());
+  return {std::accumulate(x.begin(), x.end(), 0.0) / n, std::accumulate(y.begin(), y.end(), 0.0) / n};
+}
+
 Points2 lowest_layer(std::span<const double> x, std::span<const double> y, std::span<const double> z, double h) {
   Points2 out;
   if (z.empty()) return out;
+  const auto c = axis_of(x, y);
   const double zmin = *std::min_element(z.begin(), z.end());
   for (std::size_t i = 0; i < z.size(); ++i)
-    if (z[i] < zmin + 0.25 * h) out.x.push_back(x[i]), out.y.push_back(y[i]);
+    if (z[i] < zmin + 0.25 * h) out.x.push_back(x[i] - c[0]), out.y.push_back(y[i] - c[1]);
   return out;
 }
 
 double max_centre_radius(const Points2& p) {
-  if (p.size() == 0) return 0;
-  const double n = static_cast<double>(p.size());
-  const double cx = std::accumulate(p.x.begin(), p.x.end(), 0.0) / n;
-  const double cy = std::accumulate(p.y.begin(), p.y.end(), 0.0) / n;
   double r2 = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = p.x[i] - cx, dy = p.y[i] - cy;
-    r2 = std::max(r2, dx * dx + dy * dy);
-  }
+  for (std::size_t i = 0; i < p.size(); ++i) r2 = std::max(r2, p.x[i] * p.x[i] + p.y[i] * p.y[i]);
   return std::sqrt(r2);
 }
 
@@ -91,9 +91,10 @@ Diameters FootprintGauge::face(const Points2& layer) const {
 namespace {
 std::vector<Points2> split_by_plane(std::span<const double> x, std::span<const double> y,
                                     const std::vector<std::uint32_t>& plane, const std::vector<std::size_t>& count) {
+  const auto c = axis_of(x, y);
   std::vector<Points2> layers(count.size());
   for (std::size_t k = 0; k < count.size(); ++k) layers[k].x.reserve(count[k]), layers[k].y.reserve(count[k]);
-  for (std::size_t i = 0; i < plane.size(); ++i) layers[plane[i]].x.push_back(x[i]), layers[plane[i]].y.push_back(y[i]);
+  for (std::size_t i = 0; i < plane.size(); ++i) layers[plane[i]].x.push_back(x[i] - c[0]), layers[plane[i]].y.push_back(y[i] - c[1]);
   return layers;
 }
 }  // namespace

@@ -5,13 +5,15 @@
 // estimators are offered side by side, each with an additive surface offset calibrated on the
 // undeformed rod (which then measures exactly D0), so that one can see which of them converges
 // with the particle spacing:
-//   centre radius   2 max |x - c| over the layer, c the layer's centroid (today's measure);
+//   centre radius   2 max |x - c| over the layer, c on the rod's axis (the mean x, y of the whole
+//                   rod: a layer's own centroid moves with whatever part of it touches the anvil);
 //   caliper         the width max(x.n) - min(x.n), averaged over directions n evenly spaced in
 //                   [0, pi), i.e. the mean caliper (Feret) diameter; for a convex shape it equals
 //                   perimeter / pi;
 //   area            the diameter of the circle with the area of the layer's convex hull.
 // The rod's axis is z and the anvil plane z = 0; everything is invariant under translations and
 // rotations about the axis.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -19,6 +21,7 @@
 
 namespace annsph::measure {
 
+// Points in the plane normal to the axis, relative to the rod's axis.
 struct Points2 {
   std::vector<double> x, y;
   std::size_t size() const { return x.size(); }
@@ -30,7 +33,10 @@ struct Diameters {
 
 inline constexpr int kCaliperDirections = 72;
 
-// The particles of the lattice plane nearest the anvil: z below min z + h/4, half the plane
+// The rod's axis: the mean x and y of all its particles.
+std::array<double, 2> axis_of(std::span<const double> x, std::span<const double> y);
+
+// The particles of the lattice plane nearest the anvil, relative to the rod's axis: z below min z + h/4, half the plane
 // spacing (a threshold on a plane itself would split it by round-off).
 Points2 lowest_layer(std::span<const double> x, std::span<const double> y, std::span<const double> z,
                      double h);

@@ -12,6 +12,7 @@
 
 #include "../io/checkpoint.hpp"
 #include "../io/snapshot_xyz.hpp"
+#include "../measure/shot_shape.hpp"
 #include "annsph/common/atomic_file.hpp"
 #include "annsph/common/provenance.hpp"
 
@@ -128,6 +129,7 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
   const Diagnostics d = sim.diagnostics();
   const auto& p = sim.particles();
   const double Lf = sim.gauge().length(p), Df = sim.gauge().face_diameter(p);
+  const measure::ShotShape shape = measure::measure_shape(p, sc.length, sc.diameter, sc.spacing);
   const auto& pt = sim.phase_times();
   const EnergyBudget eb = sim.energy_budget();
   out.summary = {
@@ -138,6 +140,9 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       {"initial_length_mm", sc.length * 1e3},
       {"initial_diameter_mm", sc.diameter * 1e3},
       {"radial_strain", 0.5 * ((Df / sc.diameter) * (Df / sc.diameter) - 1)},  // article eq. (41)
+      {"final_face_diameter_estimators_mm",
+       {{"centre_radius", shape.face.centre * 1e3}, {"mean_caliper", shape.face.caliper * 1e3},
+        {"hull_area", shape.face.area * 1e3}}},
       {"peak_radial_strain_rate_face_per_s", sim.peak_face_strain_rate()},
       {"peak_temperature_K", std::max(peak_T, d.max_temperature)},
       {"final_min_density_kg_m3", d.min_density},
@@ -161,6 +166,16 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
       {"ns_per_particle_step", 1e9 * wall() / std::max<double>(1, static_cast<double>(p.n) * sim.steps())},
       {"scene", sc.source},
       {"provenance", provenance_record("sph-taylor")}};
+  if (writer)
+    write_text_atomically(fs::path(dir) / "profile.csv", [&](std::ostream& o) {
+      o << "# final profile D(z) per lattice plane (solver/measure/footprint.hpp); SI units\n"
+           "z_m,particles,diameter_centre_radius_m,diameter_mean_caliper_m,diameter_hull_area_m\n";
+      char b[160];
+      for (const auto& r : shape.profile) {
+        std::snprintf(b, sizeof b, "%.9e,%zu,%.9e,%.9e,%.9e\n", r.z, r.count, r.d.centre, r.d.caliper, r.d.area);
+        o << b;
+      }
+    });
   if (writer)
     write_text_atomically(fs::path(dir) / "summary.json", [&](std::ostream& o) { o << out.summary.dump(2) << "\n"; });
   return out;

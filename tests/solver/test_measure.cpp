@@ -49,7 +49,7 @@ TEST(Footprint, EllipseMeasuresAreItsPerimeterOverPiAndItsAreaDiameter) {
   m::Points2 e;
   for (int k = 0; k < 20000; ++k) {
     const double t = 2 * std::numbers::pi * k / 20000;
-    e.x.push_back(a * std::cos(t) + 1.5), e.y.push_back(b * std::sin(t) - 0.5);
+    e.x.push_back(a * std::cos(t)), e.y.push_back(b * std::sin(t));
   }
   const double h3 = 3 * (a - b) * (a - b) / ((a + b) * (a + b));
   const double perimeter = std::numbers::pi * (a + b) * (1 + h3 / (10 + std::sqrt(4 - h3)));  // Ramanujan
