@@ -4,9 +4,11 @@
 #   make -C pipelines PRESET=quick all        # CI-sized chain
 #   make -C pipelines PRESET=default all      # the README's main job
 #   make -C pipelines md | train | eos-check  # one stage (and what it needs)
-#   make -C pipelines calibrate               # A_I sweep over all shots (CAL_PARAMS, CAL_HOLDOUT)
+#   make -C pipelines calibrate               # A_I sweep over all shots (CAL_PARAMS, CAL_HOLDOUT, CAL_SEEDS)
+#   make -C pipelines calibrate-production    # the same at h = 0.4 mm, 3 seeds, with the reading choices (hours)
 #   make -C pipelines solver-study            # error against run time of the solver (hours)
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
+#   make -C pipelines reproduce               # the article's own model column of Table A1 (an hour or more)
 #   make -C pipelines clean-report | clean-all
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
@@ -47,6 +49,10 @@ CAL_PARAMS_default := A_I=1,2,3,4,5,6
 CAL_PARAMS_paper   := A_I=1,2,3,4,5,6
 CAL_PARAMS  ?= $(CAL_PARAMS_$(PRESET))
 CAL_HOLDOUT ?= 48.5,87.0
+# orientation seeds per set and shot, and the face-diameter estimator (solver/measure/footprint.hpp)
+CAL_SEEDS ?= 1
+CAL_DIAMETER ?= centre
+CAL_CV_K ?= 1
 # 54 runs: at the default's 0.57 mm they would take ~27 min on 2 cores, so the default calibrates at
 # 0.8 mm (face diameter ~2 % above the converged one there: bench/results/solver_study/study.md)
 CAL_SPACING_quick   := $(SPACING_quick)
@@ -66,7 +72,7 @@ SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots calibrate solver-study stability-suite report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -119,8 +125,15 @@ $(CAL): $(EOS) $(TABLE) $(SOLVER_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelines/s
 	@echo "== calibrate: $(CAL_PARAMS), held out $(CAL_HOLDOUT), spacing $(CAL_SPACING) m (log: $(@D)/calibrate.log)"
 	@$(PYTHON) $(ROOT)/pipelines/scripts/calibrate.py --table $(TABLE) --template $(SOLVER_TEMPLATE) --eos $(EOS) \
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacing $(CAL_SPACING) $(foreach p,$(CAL_PARAMS),--param $(p)) \
-	  --hold-out $(CAL_HOLDOUT) --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
+	  --hold-out $(CAL_HOLDOUT) --seeds $(CAL_SEEDS) --diameter $(CAL_DIAMETER) --cv-k $(CAL_CV_K) \
+	  --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== calibrate FAILED: see $(@D)/calibrate.log"; exit 1; }
+
+# The calibration at the production resolution with three seeds and the reading choices swept beside A_I
+# (hours on 2 cores; not part of `all`): into $(RUN)/calibration-production/.
+calibrate-production:
+	@$(MAKE) --no-print-directory calibrate CAL=$(RUN)/calibration-production/best.json CAL_SPACING=4.0e-4 CAL_SEEDS=1,2,3 \
+	  CAL_PARAMS="A_I=1,2,3,4,5,6 rhoI0_per_system=true,false" CAL_DIAMETER=$(CAL_DIAMETER)
 
 # Not part of `all` (hours on 2 cores); the report shows its result when it exists, else the
 # shipped one (bench/results/solver_study/).
@@ -139,6 +152,21 @@ $(RUN)/stability/suite.md: $(STUDY_EOS) $(BIN)/sph-taylor $(ROOT)/pipelines/scri
 	@$(PYTHON) $(ROOT)/pipelines/scripts/stability_suite.py --template $(ROOT)/solver/scenes/taylor_92.6_coarse.json \
 	  --eos $(STUDY_EOS) --sph-taylor $(BIN)/sph-taylor --out $(@D) --jobs $(NPROC) 2>&1 | tee $(@D)/suite.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== stability-suite FAILED: see $(@D)/suite.log"; exit 1; }
+
+# The article's reading at its resolution against its own model column, over orientation seeds (not part
+# of `all`: 27 runs at h = 0.4 mm, an hour or more on 2 cores). REPRO_VARIANTS adds readings to compare,
+# e.g. REPRO_VARIANTS="per_system:material.dislocation.rhoI0_per_system=true".
+REPRO_SEEDS ?= 1,2,3
+REPRO_VARIANTS ?=
+REPRO_TEMPLATE ?= $(ROOT)/solver/scenes/article/taylor_article.json
+reproduce: $(RUN)/reproduce/reproduce.md
+$(RUN)/reproduce/reproduce.md: $(STUDY_EOS) $(TABLE) $(REPRO_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/reproduce.py
+	@mkdir -p $(@D)
+	@echo "== reproduce: seeds $(REPRO_SEEDS) (log: $(@D)/reproduce.log)"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/reproduce.py --table $(TABLE) --template $(REPRO_TEMPLATE) --eos $(STUDY_EOS) \
+	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --seeds $(REPRO_SEEDS) --jobs $(NPROC) \
+	  $(if $(REPRO_VARIANTS),--variant article $(foreach v,$(REPRO_VARIANTS),--variant '$(v)')) 2>&1 | tee $(@D)/reproduce.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== reproduce FAILED: see $(@D)/reproduce.log"; exit 1; }
 
 report: $(CHECK) $(SHOTS) $(CAL)
 	@mkdir -p $(RUN)/report

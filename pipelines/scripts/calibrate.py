@@ -1,16 +1,60 @@
 #!/usr/bin/python3
-"""calibrate stage: sweeps uncertain parameters of Table 1 (MODEL.md 5) over every Table A1 shot
-and picks the set with the smallest combined error, mean |err L| + mean |err D|, on the fit shots.
-Shots listed in --hold-out are run for every set but not used to choose it; their error is
-reported separately. Writes into --out: calibration.csv (per set and shot), calibration.md,
-calibration.png and best.json (chosen values, the Table 1 values they replace, errors).
-Lengths mm, errors (model - experiment)/experiment."""
-import argparse, csv, itertools, json, os, sys
+"""calibrate stage: sweeps uncertain parameters of Table 1 and the model's reading choices
+(docs/model.md) over every Table A1 shot and orientation seed, and chooses the set with the
+smallest error in what the experiment measures: shortening dL = L0 - Lf and radial strain
+eps = Df/D0 - 1 (objective: mean |rel. err dL| + mean |rel. err eps| over the shots, each shot's
+values averaged over the seeds). Lf and Df errors are reported beside them, with two baselines in
+every table: a rigid rod (no deformation) and the article's own model (Table A1).
+The choice is cross-validated: for leave-k-out folds over the nine shots, the set chosen on the
+others is scored on the k left out; the cross-validated error is the mean over the folds. Shots
+in --hold-out are also kept out of the final choice and scored separately.
+Writes into --out: calibration.csv (per set, shot and seed), calibration.md, calibration.png and
+best.json. Lengths mm; errors (model - experiment)/experiment."""
+import argparse, csv, itertools, json, os, statistics, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep
 from make_scenes import shot_scene, table_rows
 
-TABLE1 = {"A_I": 3.0, "k_A": 5.0, "V_I_m_s": 2.0, "Ys0_Pa": 30e6}  # the article's values (MODEL.md 5)
+# Calibratable keys: the scene key each sets and the article's value (Table 1, docs/model.md).
+PARAMS = {
+    "A_I": ("material.dislocation.A_I", 3.0),
+    "k_A": ("material.dislocation.k_A", 5.0),
+    "V_I_m_s": ("material.dislocation.V_I_m_s", 2.0),
+    "Ys0_Pa": ("material.dislocation.Ys0_Pa", 30e6),
+    "rhoI0_m2": ("material.dislocation.rhoI0_m2", 1e13),
+    "rhoI0_per_system": ("material.dislocation.rhoI0_per_system", True),
+    "multiplication_force": ("material.dislocation.multiplication_force", "effective"),
+    "kernel_normalisation": ("kernel_normalisation", "lattice"),
+    "velocity_gradient": ("velocity_gradient", "article"),
+}
+DIAMETER_KEYS = {"centre": None, "caliper": "mean_caliper", "area": "hull_area"}
+
+def parse_value(text):
+    try:
+        return json.loads(text)
+    except ValueError:
+        return text  # a bare word such as effective
+
+def diameter_of(summary, which):
+    k = DIAMETER_KEYS[which]
+    return summary["final_diameter_mm"] if k is None else summary["final_face_diameter_estimators_mm"][k]
+
+def shot_errors(Lf, Df, r, L0=None, D0=None):
+    """Errors of a rod that started at L0, D0 (default: the experiment's) against the experiment."""
+    L0e, D0e, Le, De = float(r["L0_exp_mm"]), float(r["D0_exp_mm"]), float(r["Lf_exp_mm"]), float(r["Df_exp_mm"])
+    L0, D0 = L0 or L0e, D0 or D0e
+    dLe, epse = L0e - Le, De / D0e - 1
+    return {"err_L": (Lf - Le) / Le, "err_D": (Df - De) / De,
+            "err_dL": ((L0 - Lf) - dLe) / dLe, "err_eps": ((Df / D0 - 1) - epse) / epse}
+
+def stats(rs):
+    m = lambda k: statistics.fmean(abs(x[k]) for x in rs)
+    out = {"mean_abs_err_%s" % k: m("err_" + k) for k in ("dL", "eps", "L", "D")}
+    out.update({"max_abs_err_%s" % k: max(abs(x["err_" + k]) for x in rs) for k in ("dL", "eps", "L", "D")})
+    return out
+
+def objective(st):
+    return st["mean_abs_err_dL"] + st["mean_abs_err_eps"]
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
@@ -21,19 +65,24 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--spacing", type=float, required=True, help="particle spacing of the sweep (m)")
     ap.add_argument("--param", action="append", default=[],
-                    help="NAME=v1,v2,... swept (material.dislocation keys, e.g. A_I=1,2,3,4,5,6); several: full grid")
-    ap.add_argument("--hold-out", default="48.5,87.0", help="impact velocities (m/s) of the held-out shots")
+                    help="NAME=v1,v2,... swept; several: full grid. NAME one of: " + ", ".join(PARAMS))
+    ap.add_argument("--seeds", default="1", help="orientation seeds, each set and shot is run with each")
+    ap.add_argument("--diameter", choices=sorted(DIAMETER_KEYS), default="centre",
+                    help="face-diameter estimator used for Df (solver/measure/footprint.hpp)")
+    ap.add_argument("--hold-out", default="48.5,87.0", help="impact velocities (m/s) kept out of the final choice")
+    ap.add_argument("--cv-k", type=int, default=1, help="leave-k-out cross-validation over the shots (0: none)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
     if not a.param:
         a.param = ["A_I=1,2,3,4,5,6"]
     names, values = [], []
     for p in a.param:
-        k, v = p.split("=", 1)
-        if k not in TABLE1:
-            ap.error("--param %s: not a calibratable parameter (expected one of %s)" % (k, ", ".join(TABLE1)))
+        k, eq, v = p.partition("=")
+        if k not in PARAMS or not eq:
+            ap.error("--param %s: expected NAME=v1,v2,... with NAME one of %s" % (p, ", ".join(PARAMS)))
         names.append(k)
-        values.append([float(x) for x in v.split(",")])
+        values.append([parse_value(x) for x in v.split(",")])
+    seeds = [int(s) for s in a.seeds.split(",") if s]
     rows = table_rows(a.table)
     held = {float(v) for v in a.hold_out.split(",") if v}
     if not held <= {float(r["velocity_m_s"]) for r in rows}:
@@ -43,83 +92,136 @@ def main():
     sets = list(itertools.product(*values))
     runs, index = [], []
     for vals in sets:
-        tag = "_".join("%s%g" % (n, v) for n, v in zip(names, vals))
+        tag = "_".join("%s%s" % (n, v) for n, v in zip(names, vals))
         for r in rows:
-            s = shot_scene(tmpl, r, a.eos)
-            s["description"] = "calibration %s: Table A1 shot at %s m/s" % (tag, r["velocity_m_s"])
-            sweep.set_key(s, "particles.spacing_m", a.spacing)
-            for n, v in zip(names, vals):
-                sweep.set_key(s, "material.dislocation." + n, v)
-            s["output"] = {"timeseries_every_steps": 500, "checkpoint_every_s": 0, "progress_every_s": 600}
-            d = os.path.join(a.out, tag, "v" + r["velocity_m_s"])
-            os.makedirs(d, exist_ok=True)
-            p = os.path.join(d, "scene.json")
-            if not os.path.exists(p) or json.load(open(p)) != s:
-                sweep.write_json_atomic(s, p)
-            runs.append((p, d))
-            index.append((vals, r))
+            for seed in seeds:
+                s = shot_scene(tmpl, r, a.eos)
+                s["description"] = "calibration %s: Table A1 shot at %s m/s, seed %d" % (tag, r["velocity_m_s"], seed)
+                sweep.set_key(s, "particles.spacing_m", a.spacing)
+                s["orientation_seed"] = seed
+                for n, v in zip(names, vals):
+                    sweep.set_key(s, PARAMS[n][0], v)
+                s["output"] = {"timeseries_every_steps": 500, "snapshot_every_s": 0, "checkpoint_every_s": 0,
+                               "progress_every_s": 600}
+                # one seed keeps the folder names of a single-seed sweep (its runs are reused)
+                d = os.path.join(a.out, tag, "v" + r["velocity_m_s"], *([] if seeds == [1] else ["seed%d" % seed]))
+                os.makedirs(d, exist_ok=True)
+                p = os.path.join(d, "scene.json")
+                if not os.path.exists(p) or json.load(open(p)) != s:
+                    sweep.write_json_atomic(s, p)
+                runs.append((p, d))
+                index.append((vals, r, seed))
     results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)
     if not ok:
         print("calibrate: some runs failed (above); no choice made", file=sys.stderr)
         return 1
-    table, per_set = [], {}
-    for (vals, r), (_, d) in zip(index, runs):
+    table, per_shot = [], {}
+    for (vals, r, seed), (_, d) in zip(index, runs):
         s = results[d]
-        Le, De = float(r["Lf_exp_mm"]), float(r["Df_exp_mm"])
-        eL = (s["final_length_mm"] - Le) / Le
-        eD = (s["final_diameter_mm"] - De) / De
+        Lf, Df = s["final_length_mm"], diameter_of(s, a.diameter)
         v = float(r["velocity_m_s"])
         row = dict(zip(names, vals))
-        row.update({"velocity_m_s": v, "held_out": int(v in held), "Lf_mm": round(s["final_length_mm"], 4),
-                    "Df_mm": round(s["final_diameter_mm"], 4), "err_L": round(eL, 5), "err_D": round(eD, 5)})
+        row.update({"velocity_m_s": v, "seed": seed, "held_out": int(v in held), "Lf_mm": round(Lf, 4), "Df_mm": round(Df, 4)})
+        row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
         table.append(row)
-        per_set.setdefault(vals, []).append(row)
-    def stats(rs):
-        m = lambda k: sum(abs(x[k]) for x in rs) / len(rs)
-        return {"mean_abs_err_L": m("err_L"), "mean_abs_err_D": m("err_D"),
-                "max_abs_err_L": max(abs(x["err_L"]) for x in rs), "max_abs_err_D": max(abs(x["err_D"]) for x in rs)}
-    summary = []
-    for vals, rs in per_set.items():
-        fit = stats([x for x in rs if not x["held_out"]])
-        ho = stats([x for x in rs if x["held_out"]]) if held else None
-        summary.append((fit["mean_abs_err_L"] + fit["mean_abs_err_D"], vals, fit, ho, stats(rs)))
-    summary.sort(key=lambda t: t[0])
-    best = summary[0]
+        per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
+    # per set: one row per shot, Lf and Df averaged over the seeds, with their spread
+    shots_of = {}
+    for vals, by_v in per_shot.items():
+        rs = []
+        for v, (r, lds) in by_v.items():
+            Lf, Df = statistics.fmean(x[0] for x in lds), statistics.fmean(x[1] for x in lds)
+            e = shot_errors(Lf, Df, r)
+            e.update({"velocity_m_s": v, "Lf_mm": Lf, "Df_mm": Df,
+                      "Lf_spread_mm": (max(x[0] for x in lds) - min(x[0] for x in lds)) / 2,
+                      "Df_spread_mm": (max(x[1] for x in lds) - min(x[1] for x in lds)) / 2})
+            rs.append(e)
+        shots_of[vals] = rs
+    velocities = [float(r["velocity_m_s"]) for r in rows]
+    def choose(keep):
+        return min(sets, key=lambda vals: objective(stats([x for x in shots_of[vals] if x["velocity_m_s"] in keep])))
+    # leave-k-out cross-validation over all shots (the hold-out is a separate, final check)
+    cv_rows = []
+    if a.cv_k > 0 and len(sets) > 1:
+        for out_set in itertools.combinations(velocities, a.cv_k):
+            vals = choose(set(velocities) - set(out_set))
+            cv_rows += [dict(x, chosen=vals) for x in shots_of[vals] if x["velocity_m_s"] in out_set]
+    fit_v = set(velocities) - held
+    best = choose(fit_v)
+    fit = stats([x for x in shots_of[best] if x["velocity_m_s"] in fit_v])
+    ho = stats([x for x in shots_of[best] if x["velocity_m_s"] in held]) if held else None
+    allst = stats(shots_of[best])
+    cv = stats(cv_rows) if cv_rows else None
+    rigid = stats([shot_errors(float(r["L0_exp_mm"]), float(r["D0_exp_mm"]), r) for r in rows])
+    # the article's model started from its own L0 (40.2 mm, not the experiment's 40.0)
+    article = stats([shot_errors(float(r["Lf_model_mm"]), float(r["Df_model_mm"]), r, float(r["L0_model_mm"]),
+                                 float(r["D0_model_mm"])) for r in rows])
+    # experimental scatter: the shots within 1 m/s of each other (84.7-87.7 m/s cluster) in shortening
+    near = [r for r in rows if abs(float(r["velocity_m_s"]) - 87.0) <= 1.0]
+    dLs = [float(r["L0_exp_mm"]) - float(r["Lf_exp_mm"]) for r in near]
+    epss = [float(r["Df_exp_mm"]) / float(r["D0_exp_mm"]) - 1 for r in near]
+    scatter = {"velocities_m_s": [float(r["velocity_m_s"]) for r in near],
+               "shortening_half_range_rel": (max(dLs) - min(dLs)) / 2 / statistics.fmean(dLs) if near else None,
+               "radial_strain_half_range_rel": (max(epss) - min(epss)) / 2 / statistics.fmean(epss) if near else None}
     tmp = os.path.join(a.out, "calibration.csv.tmp")
     with open(tmp, "w", newline="") as f:
-        f.write("# calibration sweep at spacing %g m; lengths mm; err = (model - experiment)/experiment; held_out = 1: not used for the choice\n" % a.spacing)
+        f.write("# calibration sweep at spacing %g m, diameter estimator %s; lengths mm; err = (model - experiment)/experiment; "
+                "dL = L0 - Lf, eps = Df/D0 - 1; held_out = 1: not used for the final choice\n" % (a.spacing, a.diameter))
         w = csv.DictWriter(f, fieldnames=list(table[0]))
         w.writeheader()
         w.writerows(table)
     os.replace(tmp, os.path.join(a.out, "calibration.csv"))
-    chosen = dict(zip(names, best[1]))
-    out = {"parameters": chosen, "table1_values": {n: TABLE1[n] for n in names},
-           "moved": {n: chosen[n] - TABLE1[n] for n in names}, "fit_shots": best[2], "held_out_shots": best[3],
-           "all_shots": best[4], "held_out_velocities_m_s": sorted(held), "spacing_m": a.spacing,
-           "objective": "mean |err L| + mean |err D| over the fit shots"}
+    chosen = dict(zip(names, best))
+    out = {"parameters": chosen, "table1_values": {n: PARAMS[n][1] for n in names}, "fit_shots": fit, "held_out_shots": ho,
+           "all_shots": allst, "cross_validated": cv, "cv_k": a.cv_k, "rigid_rod": rigid, "article_model": article,
+           "experimental_scatter": scatter, "held_out_velocities_m_s": sorted(held), "spacing_m": a.spacing,
+           "seeds": seeds, "diameter_estimator": a.diameter,
+           "objective": "mean |err dL| + mean |err eps| over the fit shots (dL = L0 - Lf, eps = Df/D0 - 1), seed-averaged"}
     sweep.write_json_atomic(out, os.path.join(a.out, "best.json"))
+    pct = lambda st, k: "%.1f%%" % (100 * st[k]) if st else "-"
     with open(os.path.join(a.out, "calibration.md"), "w") as f:
-        f.write("| %s | fit: mean L | fit: mean D | held-out: mean L | held-out: mean D | all: mean L | all: mean D | all: max L | all: max D |\n" % " | ".join(names))
+        f.write("Errors against the experiments (mean |error| over shots; Df by the `%s` estimator; %d seed(s) per shot; "
+                "spacing %g m).\n\n" % (a.diameter, len(seeds), a.spacing))
+        f.write("| %s | fit: dL | fit: eps | all: dL | all: eps | all: Lf | all: Df | all: max dL | all: max eps |\n" % " | ".join(names))
         f.write("|" + "---|" * (len(names) + 8) + "\n")
-        for _, vals, fit, ho, al in sorted(summary, key=lambda t: t[1]):
-            mark = " **(chosen)**" if vals == best[1] else ""
-            f.write("| %s%s | %.2f%% | %.2f%% | %s | %s | %.2f%% | %.2f%% | %.2f%% | %.2f%% |\n" % (
-                " | ".join("%g" % v for v in vals), mark, 100 * fit["mean_abs_err_L"], 100 * fit["mean_abs_err_D"],
-                "%.2f%%" % (100 * ho["mean_abs_err_L"]) if ho else "-", "%.2f%%" % (100 * ho["mean_abs_err_D"]) if ho else "-",
-                100 * al["mean_abs_err_L"], 100 * al["mean_abs_err_D"], 100 * al["max_abs_err_L"], 100 * al["max_abs_err_D"]))
+        for vals in sorted(sets, key=str):
+            st = stats(shots_of[vals])
+            ft = stats([x for x in shots_of[vals] if x["velocity_m_s"] in fit_v])
+            mark = " **(chosen)**" if vals == best else ""
+            f.write("| %s%s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
+                " | ".join(str(v) for v in vals), mark, pct(ft, "mean_abs_err_dL"), pct(ft, "mean_abs_err_eps"),
+                pct(st, "mean_abs_err_dL"), pct(st, "mean_abs_err_eps"), pct(st, "mean_abs_err_L"), pct(st, "mean_abs_err_D"),
+                pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps")))
+        for label, st in (("rigid rod (no deformation)", rigid), ("the article's model (Table A1)", article)):
+            f.write("| %s%s | | | %s | %s | %s | %s | %s | %s |\n" % (label, " |" * (len(names) - 1), pct(st, "mean_abs_err_dL"),
+                    pct(st, "mean_abs_err_eps"), pct(st, "mean_abs_err_L"), pct(st, "mean_abs_err_D"),
+                    pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps")))
+        f.write("\nChosen on the fit shots: %s. Held out (%s m/s): dL %s, eps %s. " % (
+            chosen, ", ".join("%g" % v for v in sorted(held)), pct(ho, "mean_abs_err_dL"), pct(ho, "mean_abs_err_eps")))
+        if cv:
+            f.write("Leave-%d-out cross-validated (each shot scored by the set chosen without it): dL %s, eps %s, Lf %s, Df %s. " % (
+                a.cv_k, pct(cv, "mean_abs_err_dL"), pct(cv, "mean_abs_err_eps"), pct(cv, "mean_abs_err_L"), pct(cv, "mean_abs_err_D")))
+        if near:
+            f.write("Experimental scatter (%s m/s): shortening +-%.0f%%, radial strain +-%.0f%% about their mean." % (
+                ", ".join("%g" % v for v in scatter["velocities_m_s"]), 100 * scatter["shortening_half_range_rel"],
+                100 * scatter["radial_strain_half_range_rel"]))
+        f.write("\n\nPer shot, chosen set (seed mean +- half range):\n\n| v m/s | Lf mm | Df mm | err dL | err eps | err Lf | err Df |\n|---|---|---|---|---|---|---|\n")
+        for x in sorted(shots_of[best], key=lambda x: x["velocity_m_s"]):
+            f.write("| %g | %.3f +- %.3f | %.3f +- %.3f | %+.1f%% | %+.1f%% | %+.2f%% | %+.2f%% |\n" % (
+                x["velocity_m_s"], x["Lf_mm"], x["Lf_spread_mm"], x["Df_mm"], x["Df_spread_mm"], 100 * x["err_dL"],
+                100 * x["err_eps"], 100 * x["err_L"], 100 * x["err_D"]))
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        x = [t[1][0] for t in sorted(summary, key=lambda t: t[1])]
-        srt = sorted(summary, key=lambda t: t[1])
-        fig, ax = plt.subplots(figsize=(6, 4))
-        ax.plot(x, [100 * t[2]["mean_abs_err_L"] for t in srt], "o-", label="length, fit shots")
-        ax.plot(x, [100 * t[2]["mean_abs_err_D"] for t in srt], "s-", label="diameter, fit shots")
-        if held:
-            ax.plot(x, [100 * t[3]["mean_abs_err_L"] for t in srt], "o--", label="length, held out")
-            ax.plot(x, [100 * t[3]["mean_abs_err_D"] for t in srt], "s--", label="diameter, held out")
-        ax.set_xlabel(names[0] + (" (first swept parameter)" if len(names) > 1 else ""))
+        srt = sorted(sets, key=str)
+        x = list(range(len(srt)))
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for key, mk, lab in (("mean_abs_err_dL", "o-", "shortening"), ("mean_abs_err_eps", "s-", "radial strain")):
+            ax.plot(x, [100 * stats(shots_of[v])[key] for v in srt], mk, label=lab + ", all shots")
+            ax.axhline(100 * article[key], ls=":", color="gray")
+        ax.set_xticks(x, ["\n".join(str(v) for v in vals) for vals in srt], fontsize=6)
+        ax.set_xlabel(", ".join(names) + " (dotted: the article's model)")
         ax.set_ylabel("mean |error| vs experiment (%)")
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=7)
@@ -127,9 +229,9 @@ def main():
         fig.savefig(os.path.join(a.out, "calibration.png"), dpi=120)
     except ImportError:
         pass
-    print("calibrate: chosen %s: fit mean |err| L %.2f%% D %.2f%%; held-out L %s D %s" % (
-        chosen, 100 * best[2]["mean_abs_err_L"], 100 * best[2]["mean_abs_err_D"],
-        "%.2f%%" % (100 * best[3]["mean_abs_err_L"]) if best[3] else "-", "%.2f%%" % (100 * best[3]["mean_abs_err_D"]) if best[3] else "-"))
+    print("calibrate: chosen %s: fit dL %s eps %s; held-out dL %s eps %s; cross-validated dL %s eps %s" % (
+        chosen, pct(fit, "mean_abs_err_dL"), pct(fit, "mean_abs_err_eps"), pct(ho, "mean_abs_err_dL"),
+        pct(ho, "mean_abs_err_eps"), pct(cv, "mean_abs_err_dL"), pct(cv, "mean_abs_err_eps")))
     return 0
 
 if __name__ == "__main__":

@@ -149,14 +149,16 @@ def main():
         md.append("Objective: %s; held out of the choice: %s m/s; spacing %g m.\n" % (
             b["objective"], ", ".join("%g" % v for v in b["held_out_velocities_m_s"]), b["spacing_m"]))
         md.append(open(os.path.join(cal, "calibration.md")).read())
-        moved = ", ".join("%s %g -> %g" % (k, b["table1_values"][k], v) for k, v in b["parameters"].items())
-        ho = b["held_out_shots"]
-        md.append("\nChosen: %s. Fit shots: mean |error| L %.2f%%, D %.2f%%; held-out shots: L %.2f%%, D %.2f%%; all nine: "
-                  "L %.2f%% (max %.2f%%), D %.2f%% (max %.2f%%). The article's model: 3.03%% (5.22%%), 2.24%% (5.29%%).\n" % (
-                      moved, 100 * b["fit_shots"]["mean_abs_err_L"], 100 * b["fit_shots"]["mean_abs_err_D"],
-                      100 * ho["mean_abs_err_L"] if ho else float("nan"), 100 * ho["mean_abs_err_D"] if ho else float("nan"),
-                      100 * b["all_shots"]["mean_abs_err_L"], 100 * b["all_shots"]["max_abs_err_L"],
-                      100 * b["all_shots"]["mean_abs_err_D"], 100 * b["all_shots"]["max_abs_err_D"]))
+        moved = ", ".join("%s %s -> %s" % (k, b["table1_values"][k], v) for k, v in b["parameters"].items())
+        ho, cv, al = b["held_out_shots"], b.get("cross_validated"), b["all_shots"]
+        pc = lambda st, k: "%.1f%%" % (100 * st[k]) if st and k in st else "-"
+        md.append("\nChosen: %s. In shortening / radial strain: held-out shots %s / %s; cross-validated %s / %s; all nine "
+                  "%s / %s (rigid rod %s / %s, the article's model %s / %s). Final length and diameter, all nine: %s / %s.\n" % (
+                      moved, pc(ho, "mean_abs_err_dL"), pc(ho, "mean_abs_err_eps"), pc(cv, "mean_abs_err_dL"),
+                      pc(cv, "mean_abs_err_eps"), pc(al, "mean_abs_err_dL"), pc(al, "mean_abs_err_eps"),
+                      pc(b.get("rigid_rod"), "mean_abs_err_dL"), pc(b.get("rigid_rod"), "mean_abs_err_eps"),
+                      pc(b.get("article_model"), "mean_abs_err_dL"), pc(b.get("article_model"), "mean_abs_err_eps"),
+                      pc(al, "mean_abs_err_L"), pc(al, "mean_abs_err_D")))
         if os.path.exists(os.path.join(cal, "calibration.png")):
             shutil.copy(os.path.join(cal, "calibration.png"), os.path.join(a.out, "calibration.png"))
             md.append("![calibration sweep](calibration.png)\n")

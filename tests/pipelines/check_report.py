@@ -27,6 +27,15 @@ if not fail:
     b = json.load(open(os.path.join(run, "calibration/best.json")))
     if b["parameters"].get("A_I") not in (2.0, 3.0, 4.0) or len(b["held_out_velocities_m_s"]) < 2:
         fail.append("calibration: unexpected choice or fewer than two held-out shots: %s" % b)
+    if not b.get("cross_validated") or "rigid_rod" not in b or "article_model" not in b:
+        fail.append("calibration: no cross-validated error or baselines in best.json")
+    for v in [r["velocity_m_s"] for r in rows]:
+        s = json.load(open(os.path.join(run, "shots", "v" + v, "summary.json")))
+        est = s.get("final_face_diameter_estimators_mm", {})
+        if not all(8.0 < est.get(k, 0) < 12.0 for k in ("centre_radius", "mean_caliper", "hull_area")):
+            fail.append("shot %s: face diameter estimators missing or out of range: %s" % (v, est))
+        if not os.path.exists(os.path.join(run, "shots", "v" + v, "profile.csv")):
+            fail.append("shot %s: no profile.csv" % v)
     for h in ("## ANN EOS errors", "## Taylor shots against Table A1", "## MD isotherms", "## Calibration"):
         if h not in md:
             fail.append("report lacks section " + h)
