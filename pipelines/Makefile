@@ -8,6 +8,7 @@
 #   make -C pipelines calibrate-production    # the same at h = 0.4 mm, 3 seeds, with the reading choices (hours)
 #   make -C pipelines solver-study            # error against run time of the solver (hours)
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
+#   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
 #   make -C pipelines reproduce               # the article's own model column of Table A1 (an hour or more)
 #   make -C pipelines clean-report | clean-all
 #
@@ -72,7 +73,7 @@ SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -152,6 +153,16 @@ $(RUN)/stability/suite.md: $(STUDY_EOS) $(BIN)/sph-taylor $(ROOT)/pipelines/scri
 	@$(PYTHON) $(ROOT)/pipelines/scripts/stability_suite.py --template $(ROOT)/solver/scenes/taylor_92.6_coarse.json \
 	  --eos $(STUDY_EOS) --sph-taylor $(BIN)/sph-taylor --out $(@D) --jobs $(NPROC) 2>&1 | tee $(@D)/suite.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== stability-suite FAILED: see $(@D)/suite.log"; exit 1; }
+
+# Verification of the solver on the j2 Taylor bar against converged FEM results (not part of `all`).
+VERIFY_SPACINGS ?= 8e-4,5.7e-4,4e-4,2.8e-4
+verify: $(RUN)/verify/verify.md
+$(RUN)/verify/verify.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.json $(ROOT)/pipelines/scripts/verify.py
+	@mkdir -p $(@D)
+	@echo "== verify: j2 bar at h = $(VERIFY_SPACINGS) m (log: $(@D)/verify.log)"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/verify.py --template $(ROOT)/solver/scenes/j2_copper_227.json \
+	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacings $(VERIFY_SPACINGS) --jobs $(NPROC) 2>&1 | tee $(@D)/verify.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== verify FAILED: see $(@D)/verify.log"; exit 1; }
 
 # The article's reading at its resolution against its own model column, over orientation seeds (not part
 # of `all`: 27 runs at h = 0.4 mm, an hour or more on 2 cores). REPRO_VARIANTS adds readings to compare,

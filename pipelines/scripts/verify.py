@@ -1,0 +1,146 @@
+#!/usr/bin/python3
+"""verify stage: the j2 Taylor bar (solver/scenes/j2_copper_227.json: 32.4 x 6.4 mm copper at
+227 m/s, E 117 GPa, nu 0.35, yield 0.4 GPa, linear hardening 0.1 GPa) against converged
+finite-element results, as a convergence study in the particle spacing h with the leapfrog step,
+plus variants at one spacing that switch one treatment each (velocity gradient, kernel
+normalisation, CFL) to see what moves the result. Final length L and footprint radius R = D/2 by
+each face-diameter estimator; Richardson extrapolation from the three finest spacings.
+Writes into --out: verify.csv, verify.md, verify.png. Resumable. Lengths mm."""
+import argparse, csv, json, math, os, sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep
+
+# Converged finite-element results quoted for this benchmark (final length, footprint radius), mm.
+FEM_L = (21.42, 21.48)
+FEM_R = (7.12, 7.28)
+ESTIMATORS = (("centre", None), ("caliper", "mean_caliper"), ("area", "hull_area"))
+
+def richardson(hs, ys):
+    """From the three finest (h, y): observed order p and the extrapolated y(0); p from the ratio of
+    successive differences (any spacing ratios, solved by bisection); None when not monotone."""
+    (h1, y1), (h2, y2), (h3, y3) = sorted(zip(hs, ys))[:3]  # h1 finest
+    d21, d32 = y2 - y1, y3 - y2
+    if d21 == 0 or d32 == 0 or d21 * d32 < 0:
+        return None, None
+    f = lambda p: (h3 ** p - h2 ** p) / (h2 ** p - h1 ** p) - d32 / d21
+    lo, hi = 0.05, 6.0
+    if f(lo) * f(hi) > 0:
+        return None, None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
+    p = 0.5 * (lo + hi)
+    c = d21 / (h2 ** p - h1 ** p)
+    return p, y1 - c * h1 ** p
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--template", required=True)
+    ap.add_argument("--sph-taylor", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--spacings", default="8e-4,5.7e-4,4e-4,2.8e-4", help="particle spacings (m)")
+    ap.add_argument("--cfl", type=float, default=0.3)
+    ap.add_argument("--variant-spacing", type=float, default=4e-4)
+    ap.add_argument("--variants", default="velocity_gradient=\"corrected\";velocity_gradient=\"consistent\";"
+                    "kernel_normalisation=\"none\";time.cfl=0.1",
+                    help="KEY=JSON;... each run once at --variant-spacing")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    a = ap.parse_args()
+    tmpl = json.load(open(a.template))
+    hs = [float(x) for x in a.spacings.split(",") if x]
+    runs, index = [], []
+    def add(tag, h, sets):
+        s = json.loads(json.dumps(tmpl))
+        s["description"] = "j2 verification: %s, h %g m" % (tag, h)
+        sweep.set_key(s, "particles.spacing_m", h)
+        sweep.set_key(s, "time.integrator", "leapfrog")
+        sweep.set_key(s, "time.cfl", a.cfl)
+        for k, v in sets:
+            sweep.set_key(s, k, v)
+        s["output"] = {"timeseries_every_steps": 100, "snapshot_every_s": 0, "checkpoint_every_s": 0, "progress_every_s": 600}
+        d = os.path.join(a.out, tag, "h%g" % h)
+        os.makedirs(d, exist_ok=True)
+        p = os.path.join(d, "scene.json")
+        if not os.path.exists(p) or json.load(open(p)) != s:
+            sweep.write_json_atomic(s, p)
+        runs.append((p, d))
+        index.append((tag, h))
+    for h in hs:
+        add("leapfrog", h, [])
+    for v in filter(None, a.variants.split(";")):
+        k, _, val = v.partition("=")
+        add(k.replace(".", "_") + "_" + str(json.loads(val)), a.variant_spacing, [(k, json.loads(val))])
+    results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)
+    rows = []
+    for (tag, h), (_, d) in zip(index, runs):
+        s = results[d]
+        if s is None:
+            continue
+        est = s.get("final_face_diameter_estimators_mm", {})
+        row = {"run": tag, "h_mm": h * 1e3, "particles": s["particles"], "L_mm": s["final_length_mm"],
+               "end_reason": s["end_reason"], "energy_error": s["energy_error"], "wall_s": s["wall_time_s"]}
+        for name, key in ESTIMATORS:
+            row["R_%s_mm" % name] = 0.5 * (s["final_diameter_mm"] if key is None else est.get(key, float("nan")))
+        rows.append(row)
+    if not rows:
+        return 1
+    tmp = os.path.join(a.out, "verify.csv.tmp")
+    with open(tmp, "w", newline="") as f:
+        f.write("# j2 Taylor bar convergence (pipelines/scripts/verify.py); lengths mm; FEM: L %g-%g, R %g-%g\n" % (FEM_L + FEM_R))
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, os.path.join(a.out, "verify.csv"))
+    conv = sorted([r for r in rows if r["run"] == "leapfrog"], key=lambda r: -r["h_mm"])
+    mid = lambda rng: 0.5 * (rng[0] + rng[1])
+    rel = lambda y, rng: 0.0 if rng[0] <= y <= rng[1] else (y - (rng[0] if y < rng[0] else rng[1])) / mid(rng)
+    md = ["# Verification: the j2 Taylor bar", "",
+          "Leapfrog step, CFL %g. FEM (converged, quoted for this benchmark): L %g-%g mm, R %g-%g mm. "
+          "err = distance outside the FEM range relative to its middle (0 inside). Goal: within 1 %% in L and 2 %% in R at "
+          "the finest h; extrapolated within 0.5 %% / 1 %%." % ((a.cfl,) + FEM_L + FEM_R), "",
+          "| h mm | particles | L mm | err L | R centre | err | R caliper | err | R area | err | energy error | wall s |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in conv:
+        md.append("| %.2f | %d | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.2g | %.0f |" % (
+            r["h_mm"], r["particles"], r["L_mm"], 100 * rel(r["L_mm"], FEM_L), r["R_centre_mm"], 100 * rel(r["R_centre_mm"], FEM_R),
+            r["R_caliper_mm"], 100 * rel(r["R_caliper_mm"], FEM_R), r["R_area_mm"], 100 * rel(r["R_area_mm"], FEM_R),
+            r["energy_error"], r["wall_s"]))
+    if len(conv) >= 3:
+        md += ["", "Richardson extrapolation from the three finest spacings (observed order p):", ""]
+        for label, key, rng in (("L", "L_mm", FEM_L), ("R centre", "R_centre_mm", FEM_R), ("R caliper", "R_caliper_mm", FEM_R),
+                                ("R area", "R_area_mm", FEM_R)):
+            p, y0 = richardson([r["h_mm"] for r in conv], [r[key] for r in conv])
+            md.append("- %s: %s" % (label, "not monotone in h: no extrapolation" if p is None else
+                                    "p = %.2f, h -> 0: %.3f mm (err %+.2f %%)" % (p, y0, 100 * rel(y0, rng))))
+    var = [r for r in rows if r["run"] != "leapfrog"]
+    if var:
+        base = [r for r in conv if abs(r["h_mm"] - a.variant_spacing * 1e3) < 1e-9]
+        md += ["", "One treatment changed at h = %g mm:" % (a.variant_spacing * 1e3), "",
+               "| run | L mm | R centre | R caliper | R area | energy error |", "|---|---|---|---|---|---|"]
+        for r in base + var:
+            md.append("| %s | %.3f | %.3f | %.3f | %.3f | %.2g |" % (r["run"], r["L_mm"], r["R_centre_mm"], r["R_caliper_mm"],
+                                                                 r["R_area_mm"], r["energy_error"]))
+    open(os.path.join(a.out, "verify.md"), "w").write("\n".join(md) + "\n")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        h = [r["h_mm"] for r in conv]
+        ax1.plot(h, [r["L_mm"] for r in conv], "o-", label="annsph")
+        ax1.axhspan(*FEM_L, color="gray", alpha=0.3, label="FEM")
+        ax1.set_xlabel("h (mm)"); ax1.set_ylabel("final length (mm)"); ax1.legend(fontsize=7)
+        for name, _ in ESTIMATORS:
+            ax2.plot(h, [r["R_%s_mm" % name] for r in conv], "o-", label=name)
+        ax2.axhspan(*FEM_R, color="gray", alpha=0.3, label="FEM")
+        ax2.set_xlabel("h (mm)"); ax2.set_ylabel("footprint radius (mm)"); ax2.legend(fontsize=7)
+        for ax in (ax1, ax2):
+            ax.set_xlim(left=0); ax.grid(True, lw=0.3)
+        fig.tight_layout(); fig.savefig(os.path.join(a.out, "verify.png"), dpi=120)
+    except ImportError:
+        pass
+    print("\n".join(md))
+    return 0 if ok else 1
+
+if __name__ == "__main__":
+    sys.exit(main())
