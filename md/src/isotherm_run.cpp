@@ -105,8 +105,8 @@ Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, d
             num(erate_ps) + " remap x");
   l.commands("variable p equal press\nvariable e equal etotal\nvariable t equal temp\nvariable v equal vol");
   // Block averages go to a file LAMMPS flushes after every block; the runs are chunks of many
-  // blocks, because each `run` call costs a setup (measured: 50-step chunks are 7.5 % slower than
-  // one long run; 1000-step chunks cost well under 1 %). The stop criteria are applied block by block.
+  // blocks, because each `run` call costs a setup (bench/results/design_measurements.md). The stop
+  // criteria are applied block by block.
   const std::string blocks_file = log + ".blocks";
   l.command("fix blk all ave/time " + std::to_string(c.sample_every_steps) + " " +
             std::to_string(c.block_steps / c.sample_every_steps) + " " + std::to_string(c.block_steps) +

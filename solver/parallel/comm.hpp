@@ -48,7 +48,8 @@ class Comm {
 };
 
 // MPI for the lifetime of main(), initialised only when a launcher (mpirun, srun) started the
-// process: a plain start stays one rank and skips MPI's start-up (~0.6 s for a singleton here).
+// process: a plain start stays one rank and skips MPI's start-up, which the many short runs of a
+// calibration and of the tests would otherwise pay each time (bench/results/design_measurements.md).
 class Environment {
  public:
   Environment(int& argc, char**& argv);

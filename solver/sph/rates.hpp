@@ -11,11 +11,9 @@
 //   drho_a  = -rho_a tr L_a,   dE_a = -(P_a / rho_a) tr L_a + viscous heating              ((32), (36) with A)
 // so that sum_a m a_a . v_a = -sum_a V_a sigma_a : L_a. With A = I these are (32), (33), (36) as
 // printed. With the velocity gradient corrected alone, the corrected strain at the surface does
-// plastic work no force paid for (+35 % of the impact energy in a 6-particle-wide test rod, over 10 %
-// in the 92.6 m/s rod at h = 0.8 mm); the consistent form closes the budget but stiffens the impact
-// face's edge, where A is far from I (92.6 m/s, h = 0.8 mm: face diameter 9.24 instead of 10.0 mm,
-// experiment 9.84). The default is none ("article"): the sums as printed, whose budget closes to a
-// few per cent and whose Taylor shapes agree with the corrected ones within 1 %.
+// plastic work no force paid for, so energy is created; the consistent form closes the budget but
+// stiffens the impact face's edge, where A is far from I. The default is none ("article"): the sums
+// as printed, whose budget closes to a few per cent (figures: bench/results/design_measurements.md).
 //
 // Two ways to call them: all in one pass (compute_rates, explicit and symplectic Euler), or split
 // into the force pass and the kinematic pass the central-difference (leapfrog) step needs. The

@@ -24,8 +24,8 @@ Real dislocation_velocity_ratio(const Real& zeta) {
   if (!any(active)) return Real(0);  // below the threshold in every lane: the common, elastic case
   const Real zs = select(zero, Real(1), z);  // zero drive: no velocity, and no 0/0 on the way
   // Start above the root: t = z for z < 1, and (z + 2) / 3 >= z^(1/3) (AM-GM) for z >= 1, which costs
-  // two more Newton steps than z^(1/3) near z ~ 1-10, where the shots' drives lie, but no cbrt call
-  // (scalar per lane: 7 % of a leapfrog step when it was used)
+  // two more Newton steps than z^(1/3) near z ~ 1-10, where the shots' drives lie, but no cbrt call,
+  // which libm evaluates one lane at a time (bench/results/design_measurements.md)
   Real t = select(zs >= 1, (zs + 2) / 3, zs);
   if (any(zs > 1e6)) t = select(zs > 1e6, cbrt(zs), t);  // far out, (z + 2) / 3 would need > 30 steps
   for (int it = 0; it < 60 && any(active); ++it) {
