@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Error against run time of the solver (issue 6): the 92.6 m/s shot for every integrator x CFL x
+"""Error against run time of the solver: the 92.6 m/s shot for every integrator x CFL x
 particle spacing of the grid, each final length and diameter compared with a reference run
 (the article's integrator, explicit Euler at CFL 0.01, h = 0.4 mm). Writes study.csv (lengths mm,
 times s, errors dimensionless), study.md and study.png into --out. Runs are single-threaded,

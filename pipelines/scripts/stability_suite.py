@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Stability suite of the solver (issue 6): stiff and extreme Taylor shots, each of which must
+"""Stability suite of the solver: stiff and extreme Taylor shots, each of which must
 either complete with sane results or stop with sph-taylor's diagnostic (failure.json). Sane:
 rod not longer than it started (1 % allowed for the ringing of an elastic rebound), density and temperature positive and finite, energy budget closed
 within /time/max_energy_error (sph-taylor stops otherwise), no particle through the anvil (ditto).

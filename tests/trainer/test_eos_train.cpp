@@ -55,7 +55,7 @@ TEST_F(EosTrain, ReproducesTheDataWithinTheReportedErrors) {
   const char* q[3] = {"P", "T", "K"};
   for (int o = 0; o < 3; ++o) {
     const double mean = sc["errors"]["train"][q[o]]["mean"], mx = sc["errors"]["train"][q[o]]["max"];
-    // 20 s of LM on a smooth function; the figures reached are in the issue notes
+    // 20 s of LM on a smooth function: loose bounds (the sidecar records what was reached)
     EXPECT_LT(mean, o == 0 ? 0.01 : 0.05) << q[o];
     EXPECT_LT(mx, 0.12) << q[o];
     // our own re-evaluation through the EOS library agrees with what the trainer reported
