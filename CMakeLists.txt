@@ -57,6 +57,7 @@ add_subdirectory(eos)
 add_subdirectory(md)
 add_subdirectory(trainer)
 add_subdirectory(solver)
+include(cmake/annsph_install.cmake)
 
 if(ANNSPH_BUILD_TESTS)
   enable_testing()

@@ -15,7 +15,7 @@ add_executable(test_common common/test_common.cpp)
 target_link_libraries(test_common PRIVATE annsph_eos annsph_test_support GTest::gtest_main)
 gtest_discover_tests(test_common DISCOVERY_TIMEOUT 60 PROPERTIES LABELS common)
 
-foreach(stage md trainer solver pipelines)
+foreach(stage md trainer solver pipelines consumers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

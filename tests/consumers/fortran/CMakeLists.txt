@@ -1,0 +1,11 @@
+# An out-of-tree Fortran project using an installed annsph through module annsph_eos.
+cmake_minimum_required(VERSION 3.25)
+project(annsph_consumer_fortran LANGUAGES Fortran)
+find_package(annsph 0.1 REQUIRED)
+add_executable(consumer_fortran consumer.f90)
+target_link_libraries(consumer_fortran PRIVATE annsph::eos_fortran)
+add_executable(example_fortran ${EXAMPLES}/example.f90)
+target_link_libraries(example_fortran PRIVATE annsph::eos_fortran)
+enable_testing()
+add_test(NAME consumer_fortran COMMAND consumer_fortran ${EOS} ${REFERENCE} ${MALFORMED} ${EXPECTED_ERROR})
+add_test(NAME example_fortran COMMAND example_fortran ${EOS})
