@@ -20,3 +20,8 @@ foreach(stage md trainer solver pipelines consumers)
     add_subdirectory(${stage})
   endif()
 endforeach()
+
+# The C interface, linked as users link it (the shared library), against the C++ it wraps.
+add_executable(test_capi capi/test_capi.cpp)
+target_link_libraries(test_capi PRIVATE annsph_eos_shared annsph_eos annsph_test_support GTest::gtest_main)
+gtest_discover_tests(test_capi DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)

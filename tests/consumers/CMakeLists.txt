@@ -36,6 +36,12 @@ foreach(lang ${_langs})
                        LABELS consumers TIMEOUT 300)
 endforeach()
 
+add_test(NAME consumer_pkgconfig
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DCC=${CMAKE_C_COMPILER} -DEXAMPLE=${_examples}/example.c
+                 -DEOS=${_eos} -DOUT=${CMAKE_BINARY_DIR}/consumers/example_pkgconfig
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/pkgconfig_consumer.cmake)
+set_tests_properties(consumer_pkgconfig PROPERTIES FIXTURES_REQUIRED annsph_installed LABELS consumers)
+
 if(TARGET annsph_python)
   set(_pypath ${_prefix}/${ANNSPH_PYTHON_INSTALL_DIR})
   add_test(NAME consumer_python
