@@ -3,6 +3,8 @@
 //   eos-query --eos FILE --rho R --T T        inverse: E, then P, K
 //   eos-query --eos FILE --P P --T T          inverse: rho and E
 //   eos-query --eos FILE --in pts.csv|.h5 --out res.csv|.h5   batch, streaming
+//   eos-query --eos FILE --table T.h5 [--grid rho,E|rho,T] [--shape 65x65]   tabulate (HDF5)
+//   eos-query --eos FILE --check-table T.h5   bilinear table vs net at cell centres (JSON)
 // SI units throughout (rho kg/m^3, E J/kg, P Pa, T K, K Pa). Exit 2 on bad input or no solution.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include "annsph/eos/ann_eos.hpp"
 #include "annsph/eos/inverse.hpp"
 #include "batch.hpp"
+#include "table.hpp"
 
 using namespace annsph;
 using namespace annsph::eos;
@@ -28,6 +31,7 @@ int main(int argc, char** argv) {
   std::string eos_path, in_path, out_path, policy_name = "error";
   std::optional<double> rho, E, P, T;
   bool json = false, derivs = false;
+  std::string table_path, check_path, grid = "rho,E", shape = "65x65";
   app.add_option("--eos", eos_path, "EOS file (Cu.EOS.ANNp format; FILE.json sidecar used when present)")
       ->required()->check(CLI::ExistingFile);
   app.add_option("--rho", rho, "density [kg/m^3]");
@@ -40,10 +44,33 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"error", "warn", "clamp"}));
   app.add_flag("--json", json, "print one JSON object with unit-named keys");
   app.add_flag("--derivs", derivs, "also print dP/drho and dP/dE (forward query)");
+  app.add_option("--table", table_path, "write the EOS sampled on a grid over the training box to this HDF5 file");
+  app.add_option("--grid", grid, "table grid: rho,E (P, T, K at nodes) or rho,T (E, P, K at nodes)");
+  app.add_option("--shape", shape, "table nodes along rho x along E (or T), e.g. 65x65");
+  app.add_option("--check-table", check_path, "compare a table's bilinear interpolation with the net at cell centres");
   CLI11_PARSE(app, argc, argv);
 
   try {
     AnnEos eos = AnnEos::load(eos_path, parse_range_policy(policy_name));
+
+    if (!table_path.empty() || !check_path.empty()) {
+      if (rho || E || P || T || !in_path.empty() || !out_path.empty())
+        throw InputError("--table/--check-table cannot be combined with point or batch queries");
+      if (!table_path.empty()) {
+        query::TableSpec spec;
+        spec.rho_T = query::parse_table_grid(grid);
+        char x = 0, extra = 0;
+        if (std::sscanf(shape.c_str(), "%d%c%d%c", &spec.n_rho, &x, &spec.n_2, &extra) != 3 || x != 'x')
+          throw InputError("--shape: expected NxM (nodes along rho x along " + std::string(spec.rho_T ? "T" : "E") +
+                           "), got '" + shape + "'");
+        spec = query::resolve_axes(eos, spec);
+        query::write_table(eos, spec, table_path);
+        std::fprintf(stderr, "eos-query: %d x %d (%s) table -> %s\n", spec.n_rho, spec.n_2, grid.c_str(),
+                     table_path.c_str());
+      }
+      if (!check_path.empty()) std::printf("%s\n", query::check_table(eos, check_path).dump(2).c_str());
+      return 0;
+    }
 
     if (!in_path.empty() || !out_path.empty()) {
       if (in_path.empty() || out_path.empty()) throw InputError("--in and --out go together");

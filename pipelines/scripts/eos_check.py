@@ -54,6 +54,11 @@ def main():
                     o.write(f"{r:.17g},{e:.17g}\n")
         subprocess.run([a.query, "--eos", a.eos, "--in", pts, "--out", os.path.join(a.out, "grid.csv"), "--policy", "warn"],
                        check=True)
+    # the EOS as a table (for codes that read tabular EOS) and the error of its bilinear interpolation
+    table = os.path.join(a.out, "table.h5")
+    r = subprocess.run([a.query, "--eos", a.eos, "--table", table, "--shape", "65x65", "--check-table", table,
+                        "--policy", "warn"], check=True, capture_output=True, text=True)
+    summary["table_check"] = json.loads(r.stdout)
     with open(os.path.join(a.out, "summary.json"), "w") as o:
         json.dump(summary, o, indent=2)
     for name in ("training", "validation"):

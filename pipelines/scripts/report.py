@@ -75,6 +75,12 @@ def main():
             if name in s:
                 md.append("| %s | " % name + " | ".join("%.3f%% | %.2f%%" % (100 * s[name][q]["mean"], 100 * s[name][q]["max"]) for q in "PTK") + " |")
         md.append("")
+        if "table_check" in s:
+            t = s["table_check"]
+            md.append("Tabulated EOS `eos-check/table.h5` (%s grid, %d x %d nodes over the training box): bilinear "
+                      "interpolation at %d cell centres against the net, %s: " % (
+                          t["grid"], t["shape"][0], t["shape"][1], t["cells_checked"], t["definition"]) +
+                      ", ".join("%s mean %.3f%% max %.2f%%" % (q, 100 * t[q]["mean"], 100 * t[q]["max"]) for q in "PTK") + ".\n")
         for name in ("training", "validation"):
             p = os.path.join(a.run, "eos-check", name + ".csv")
             if not os.path.exists(p):
