@@ -1,6 +1,7 @@
 // eos-bench: evaluations per second per core of the 2-16-16-16-16-3 ANN EOS, scalar and
 // batched, with and without derivatives. Single thread. Prints a table; --record FILE appends
-// it with machine and commit (bench/results/).
+// it with machine and commit (bench/results/). --eos FILE times that file's net over its box
+// instead (the states eos-capi-bench and eos/python/bench_eos.py use, for a like-for-like comparison).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -15,22 +16,26 @@ using namespace annsph::eos;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  std::string record;
+  std::string record, eos_path;
   long n = 1 << 20;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--record" && i + 1 < argc) record = argv[++i];
     else if (a == "--n" && i + 1 < argc) n = std::stol(argv[++i]);
-    else { std::fprintf(stderr, "usage: eos-bench [--n N] [--record FILE]\n"); return 2; }
+    else if (a == "--eos" && i + 1 < argc) eos_path = argv[++i];
+    else { std::fprintf(stderr, "usage: eos-bench [--n N] [--eos FILE] [--record FILE]\n"); return 2; }
   }
-  const AnnEos eos(random_net({2, 16, 16, 16, 16, 3}, 42, {{7000, 10000}, {-1e5, 1e6}},
-                              {{-2e10, 1e11}, {0, 1000}, {1e10, 5e11}}, 0.1),
-                   RangePolicy::Warn);
+  const AnnEos eos = eos_path.empty()
+                         ? AnnEos(random_net({2, 16, 16, 16, 16, 3}, 42, {{7000, 10000}, {-1e5, 1e6}},
+                                             {{-2e10, 1e11}, {0, 1000}, {1e10, 5e11}}, 0.1),
+                                  {7000, 10000}, {-1e5, 1e6}, RangePolicy::Warn)
+                         : AnnEos::load(eos_path, RangePolicy::Warn);
   std::vector<double> rho(n), E(n), P(n), T(n), K(n), d[6];
   for (auto& v : d) v.resize(n);
+  const Range rb = eos.rho_box(), Eb = eos.E_box();
   for (long i = 0; i < n; ++i) {
-    rho[i] = 7000 + 3000.0 * ((i * 7919) % n) / n;
-    E[i] = -1e5 + 1.1e6 * ((i * 104729) % n) / n;
+    rho[i] = rb.min + rb.span() * double((i * 7919) % n) / double(n);
+    E[i] = Eb.min + Eb.span() * double((i * 104729) % n) / double(n);
   }
   auto rate = [&](auto&& body) {
     body();  // warm-up
@@ -62,12 +67,12 @@ int main(int argc, char** argv) {
   (void)sink;
   char table[1024];
   std::snprintf(table, sizeof table,
-                "eos-bench: 2-16-16-16-16-3 net, %ld states, 1 thread, best of 3 (evaluations/s)\n"
+                "eos-bench: %s, %ld states, 1 thread, best of 3 (evaluations/s)\n"
                 "  scalar              %8.2f M/s\n"
                 "  scalar + derivs     %8.2f M/s\n"
                 "  batched             %8.2f M/s\n"
                 "  batched + derivs    %8.2f M/s\n",
-                n, scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6);
+                eos_path.empty() ? "random 2-16-16-16-16-3 net" : eos_path.c_str(), n, scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6);
   std::fputs(table, stdout);
   if (!record.empty()) {
     std::ofstream out(record, std::ios::app);

@@ -31,3 +31,9 @@ set_target_properties(annsph_eos_static PROPERTIES
   OUTPUT_NAME annsph_eos EXPORT_NAME eos_static LINKER_LANGUAGE CXX
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/static)
 add_library(annsph::eos_static ALIAS annsph_eos_static)
+
+if(ANNSPH_BUILD_BENCH)
+  add_executable(eos-capi-bench bench/eos_capi_bench.c)
+  target_link_libraries(eos-capi-bench PRIVATE annsph_eos_shared)
+  set_target_properties(eos-capi-bench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
