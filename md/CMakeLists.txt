@@ -4,9 +4,10 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(OpenSSL REQUIRED)
 
 add_library(annsph_md STATIC
-  src/md_config.cpp src/lammps_session.cpp src/isotherm_run.cpp src/curve_reduction.cpp src/training_set.cpp)
+  src/md_config.cpp src/lammps_session.cpp src/canonical_estimators.cpp src/isotherm_run.cpp src/curve_reduction.cpp
+  src/curve_smoothing.cpp src/grueneisen_data.cpp src/training_set.cpp)
 target_include_directories(annsph_md PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(annsph_md PUBLIC annsph_common LAMMPS::lammps MPI::MPI_CXX PRIVATE OpenSSL::Crypto)
+target_link_libraries(annsph_md PUBLIC annsph_common LAMMPS::lammps MPI::MPI_CXX PRIVATE Eigen3::Eigen OpenSSL::Crypto)
 
 add_executable(md-isotherms tools/md_isotherms.cpp)
 target_link_libraries(md-isotherms PRIVATE annsph_md CLI11::CLI11)

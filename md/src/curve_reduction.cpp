@@ -30,11 +30,12 @@ std::vector<double> bulk_modulus_least_squares(const std::vector<double>& rho, c
   return K;
 }
 
-long cavitation_cut(const std::vector<double>& P, double recovery_Pa) {
-  if (P.empty()) return 0;
-  const long imin = std::min_element(P.begin(), P.end()) - P.begin();
-  for (long k = imin + 1; k < static_cast<long>(P.size()); ++k)
-    if (P[k] > P[imin] + recovery_Pa) return imin;  // the minimum itself may already hold the void
+long cavitation_cut(const std::vector<double>& P, const CavitationRule& rule) {
+  long imin = 0;
+  for (long k = 0; k < static_cast<long>(P.size()); ++k) {
+    if (rule.released(P[imin], P[k])) return imin;
+    if (P[k] < P[imin]) imin = k;
+  }
   return static_cast<long>(P.size());
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "canonical_estimators.hpp"
+#include "curve_reduction.hpp"
 #include "lammps_session.hpp"
 
 namespace annsph::md {
@@ -103,18 +105,22 @@ Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, d
   l.command("reset_timestep 0");  // fix deform and the block averages count from here
   l.command("fix def all deform 1 x erate " + num(erate_ps) + " y erate " + num(erate_ps) + " z erate " +
             num(erate_ps) + " remap x");
-  l.commands("variable p equal press\nvariable e equal etotal\nvariable t equal temp\nvariable v equal vol");
+  l.commands("compute pvir all pressure NULL virial\nvariable p equal press\nvariable pv equal c_pvir\n"
+             "variable pe equal pe\nvariable ke equal ke\nvariable t equal temp\nvariable v equal vol");
   // Block averages go to a file LAMMPS flushes after every block; the runs are chunks of many
   // blocks, because each `run` call costs a setup (measured: 50-step chunks are 7.5 % slower than
   // one long run; 1000-step chunks cost well under 1 %). The stop criteria are applied block by block.
+  constexpr int kCols = 6;  // p pv pe ke t v
   const std::string blocks_file = log + ".blocks";
   l.command("fix blk all ave/time " + std::to_string(c.sample_every_steps) + " " +
             std::to_string(c.block_steps / c.sample_every_steps) + " " + std::to_string(c.block_steps) +
-            " v_p v_e v_t v_v file " + blocks_file + " format \" %.17g\"");
+            " v_p v_pv v_pe v_ke v_t v_v file " + blocks_file + " format \" %.17g\"");
   const long per_chunk = std::max<long>(1, 1000 / c.block_steps);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   std::ifstream blocks;
+  const double m_atom = mean_atom_mass_kg(c);
+  const CavitationRule cavitation;
   double Pmin = 0;
   int last_report = -1;
   bool done = false;
@@ -123,7 +129,7 @@ Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, d
     l.command("run " + std::to_string(nk * c.block_steps) + " start 0 stop " + std::to_string(nblocks * c.block_steps) +
               (k0 == 0 ? " post no" : " pre no post no"));  // setup once, then skip it
     // rank 0 of the group reads this chunk's blocks and shares them, so all ranks stop together
-    std::vector<double> vals(4 * nk, 0.0);
+    std::vector<double> vals(kCols * nk, 0.0);
     if (rank == 0) {
       if (!blocks.is_open()) blocks.open(blocks_file);
       long got = 0;
@@ -131,7 +137,9 @@ Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, d
         if (line.empty() || line[0] == '#') continue;
         std::istringstream ls(line);
         double step;
-        ls >> step >> vals[4 * got] >> vals[4 * got + 1] >> vals[4 * got + 2] >> vals[4 * got + 3];
+        ls >> step;
+        for (int q = 0; q < kCols; ++q) ls >> vals[kCols * got + q];
+        if (!ls) throw std::runtime_error("LAMMPS block file " + blocks_file + ": unreadable line '" + line + "'");
         ++got;
       }
       if (got != nk) throw std::runtime_error("LAMMPS block file " + blocks_file + " is short: " + std::to_string(got) +
@@ -140,22 +148,36 @@ Curve run_branch(MPI_Comm comm, const MdConfig& c, const StaticReference& ref, d
     MPI_Bcast(vals.data(), static_cast<int>(vals.size()), MPI_DOUBLE, 0, comm);
     for (long j = 0; j < nk && !done; ++j) {
       const long k = k0 + j + 1;
-      const double P = vals[4 * j] * kBar, e = vals[4 * j + 1], Tb = vals[4 * j + 2], V = vals[4 * j + 3] * 1e-30;
+      const double* v = &vals[kCols * j];
+      BlockRaw blk;
+      blk.P_Pa = v[0] * kBar;
+      blk.P_virial_Pa = v[1] * kBar;
+      blk.PE_J = v[2] * kEv;
+      blk.KE_J = v[3] * kEv;
+      blk.T_K = v[4];
+      blk.V_m3 = v[5] * 1e-30;
+      const BlockCanonical can = canonical_block(blk, cv.natoms, T_K, ref.E0_J_per_atom, m_atom);
       // block-mean strain: the midpoint of the block
       cv.strain.push_back(erate_ps * (k - 0.5) * c.block_steps * dt / kPs);
-      cv.rho.push_back(m_total / V);
-      cv.E.push_back((e * kEv / cv.natoms - ref.E0_J_per_atom) / mean_atom_mass_kg(c));
-      cv.P.push_back(P);
-      cv.T.push_back(Tb);
+      cv.rho.push_back(m_total / blk.V_m3);
+      cv.E.push_back(can.E_J_per_kg);
+      cv.P.push_back(can.P_Pa);
+      cv.T.push_back(can.T_K);
+      cv.raw.P.push_back(blk.P_Pa);
+      cv.raw.P_virial.push_back(blk.P_virial_Pa);
+      cv.raw.T.push_back(blk.T_K);
+      cv.raw.E.push_back(raw_energy_J_per_kg(blk, cv.natoms, ref.E0_J_per_atom, m_atom));
+      cv.raw.PE.push_back((blk.PE_J / cv.natoms - ref.E0_J_per_atom) / m_atom);
+      cv.raw.KE.push_back(blk.KE_J / cv.natoms / m_atom);
       cv.atom_steps += cv.natoms * c.block_steps;
+      const double P = can.P_Pa;
       double frac = static_cast<double>(k) / nblocks;
       if (b == Branch::Compression) {
         frac = std::max(frac, P / c.max_pressure_Pa);
         done = P >= c.max_pressure_Pa;
       } else {
+        done = cavitation.released(Pmin, P);
         Pmin = std::min(Pmin, P);
-        // tension released by at least a quarter: a void has nucleated
-        done = Pmin < -1e9 && P > 0.75 * Pmin;
       }
       const int pct = static_cast<int>(std::min(1.0, frac) * 10);
       if (progress && (pct != last_report || done)) {

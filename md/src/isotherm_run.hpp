@@ -20,8 +20,18 @@ struct StaticReference {
 enum class Branch { Compression, Tension };
 const char* to_string(Branch b);
 
+struct RawBlocks {  // the blocks as measured, for the file's raw/ group (SI)
+  std::vector<double> P;         // Pa: virial + kinetic part at the block's kinetic temperature
+  std::vector<double> P_virial;  // Pa
+  std::vector<double> T;         // K: kinetic temperature
+  std::vector<double> E;         // J/kg: the block's total energy (potential + kinetic) from the reference
+  std::vector<double> PE, KE;    // J/kg: its potential part (from the reference) and kinetic part
+};
+
 struct Curve {  // block averages along one isotherm branch
+  // canonical estimators at the thermostat's T (canonical_estimators.hpp):
   std::vector<double> strain, rho, E, P, T;  // -, kg/m^3, J/kg (from the static reference), Pa, K
+  RawBlocks raw;
   double rho0 = 0;                           // zero-pressure density at this temperature
   double natoms = 0;
   double atom_steps = 0;

@@ -3,18 +3,44 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <utility>
 
 #include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
 #include "annsph/common/hdf5_io.hpp"
 #include "annsph/common/provenance.hpp"
+#include "annsph/common/training_set_schema.hpp"
 #include "curve_reduction.hpp"
+#include "curve_smoothing.hpp"
+#include "grueneisen_data.hpp"
 
 namespace annsph::md {
 
 std::string RunKey::name() const {
   return "T" + std::to_string(static_cast<long>(std::lround(T_K))) + "K_" + to_string(branch);
 }
+
+namespace {
+// Part files are a cache of finished runs in the md stage's own layout; a part written in
+// another layout is refused (like one from another config) rather than misread.
+constexpr double kPartFormat = 2;
+constexpr const char* kPartFormatAttr = "part_format";
+
+struct RawColumn {
+  const char* name;
+  const char* units;
+  std::vector<double> RawBlocks::*member;
+};
+constexpr RawColumn kRawColumns[] = {
+    {"P", "Pa (virial + kinetic part at the block's kinetic temperature)", &RawBlocks::P},
+    {"P_virial", "Pa", &RawBlocks::P_virial},
+    {"T", "K (the block's kinetic temperature)", &RawBlocks::T},
+    {"E", "J/kg (the block's potential + kinetic energy, from the static 0 K crystal)", &RawBlocks::E},
+    {"PE", "J/kg (potential energy from the static 0 K crystal)", &RawBlocks::PE},
+    {"KE", "J/kg", &RawBlocks::KE},
+};
+}  // namespace
 
 void write_part(const std::string& path, const RunKey& key, const Curve& c, const std::string& hash) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
@@ -24,7 +50,9 @@ void write_part(const std::string& path, const RunKey& key, const Curve& c, cons
     f.write("/E", c.E, "J/kg");
     f.write("/P", c.P, "Pa");
     f.write("/T", c.T, "K");
+    for (const RawColumn& col : kRawColumns) f.write(std::string("/raw/") + col.name, c.raw.*col.member, col.units);
     f.set_attr("/", "config_hash", hash);
+    f.set_attr("/", kPartFormatAttr, kPartFormat);
     f.set_attr("/", "run", key.name());
     f.set_attr("/", "rho0_kg_m3", c.rho0);
     f.set_attr("/", "natoms", c.natoms);
@@ -38,6 +66,11 @@ bool part_is_current(const std::string& path, const std::string& hash) {
   const auto f = h5::File::open_read(path);
   if (f.attr_string("/", "config_hash") != hash)
     throw InputError(path + ": made by a different config; use --force to recompute, or another --out");
+  if (!f.has_attr("/", "run")) return true;  // the static reference: its layout has not changed
+  const double format = f.has_attr("/", kPartFormatAttr) ? f.attr_double("/", kPartFormatAttr) : 1;
+  if (format != kPartFormat)
+    throw InputError(path + ": written in part format " + std::to_string(static_cast<int>(format)) + ", this md-isotherms writes " +
+                     std::to_string(static_cast<int>(kPartFormat)) + "; use --force to recompute, or another --out");
   return true;
 }
 
@@ -49,6 +82,7 @@ Curve read_part(const std::string& path) {
   c.E = f.read("/E");
   c.P = f.read("/P");
   c.T = f.read("/T");
+  for (const RawColumn& col : kRawColumns) c.raw.*col.member = f.read(std::string("/raw/") + col.name);
   c.rho0 = f.attr_double("/", "rho0_kg_m3");
   c.natoms = f.attr_double("/", "natoms");
   c.atom_steps = f.attr_double("/", "atom_steps");
@@ -72,31 +106,148 @@ StaticReference read_reference(const std::string& path) {
 }
 
 namespace {
+namespace ts = training_set;
+
+constexpr int kNoisePoints = 21;  // local quadratic over this many blocks: the smooth curve
+constexpr int kNoiseDegree = 2;
+constexpr int kGrueneisenStride = 5;  // one Gamma point every 5 blocks of the colder isotherm
+
 struct Isotherm {
+  double T_K = 0;
   std::vector<double> strain, rho, E, P, T, K;
+  RawBlocks raw;
+  std::vector<double> K_raw;  // K from the raw block pressures: only for the noise figures
 };
 
 // Tension branch reversed up to cavitation, then compression: one curve ordered by density,
 // so the least-squares K near zero pressure uses points on both sides.
-Isotherm join(const Curve& tension, const Curve& compression, int fit_points) {
+Isotherm join(double T_K, const Curve& tension, const Curve& compression, int fit_points) {
   Isotherm iso;
-  const long cut = cavitation_cut(tension.P, 0.25 * 1e9);
-  for (long i = cut - 1; i >= 0; --i) {
-    iso.strain.push_back(tension.strain[i]);
-    iso.rho.push_back(tension.rho[i]);
-    iso.E.push_back(tension.E[i]);
-    iso.P.push_back(tension.P[i]);
-    iso.T.push_back(tension.T[i]);
-  }
-  for (size_t i = 0; i < compression.P.size(); ++i) {
-    iso.strain.push_back(compression.strain[i]);
-    iso.rho.push_back(compression.rho[i]);
-    iso.E.push_back(compression.E[i]);
-    iso.P.push_back(compression.P[i]);
-    iso.T.push_back(compression.T[i]);
-  }
+  iso.T_K = T_K;
+  auto take = [&](const Curve& c, long i) {
+    iso.strain.push_back(c.strain[i]);
+    iso.rho.push_back(c.rho[i]);
+    iso.E.push_back(c.E[i]);
+    iso.P.push_back(c.P[i]);
+    iso.T.push_back(c.T[i]);
+    for (const RawColumn& col : kRawColumns) (iso.raw.*col.member).push_back((c.raw.*col.member)[i]);
+  };
+  for (long i = cavitation_cut(tension.P, CavitationRule{}) - 1; i >= 0; --i) take(tension, i);
+  for (long i = 0; i < static_cast<long>(compression.P.size()); ++i) take(compression, i);
   iso.K = bulk_modulus_least_squares(iso.rho, iso.P, fit_points);
+  iso.K_raw = bulk_modulus_least_squares(iso.rho, iso.raw.P, fit_points);
   return iso;
+}
+
+// Scatter of each quantity about its smooth curve along the isotherm (curve_smoothing.hpp),
+// for the canonical estimators and for the raw block values they replace.
+nlohmann::json isotherm_noise(const Isotherm& iso) {
+  const auto noise = [&](const std::vector<double>& y) { return local_fit_noise(iso.rho, y, kNoisePoints, kNoiseDegree); };
+  double dT = 0;  // mean kinetic minus nominal temperature: a lagging thermostat would show here
+  for (double t : iso.raw.T) dT += (t - iso.T_K) / static_cast<double>(iso.raw.T.size());
+  return {{"P_Pa", noise(iso.P)},         {"E_J_per_kg", noise(iso.E)},     {"T_K", noise(iso.T)},
+          {"K_Pa", noise(iso.K)},         {"raw_P_Pa", noise(iso.raw.P)},   {"raw_E_J_per_kg", noise(iso.raw.E)},
+          {"raw_T_K", noise(iso.raw.T)},  {"raw_K_Pa", noise(iso.K_raw)},   {"raw_T_minus_nominal_K", dT}};
+}
+
+void write_isotherm(h5::File& f, const std::string& g, const Isotherm& iso, const Curve& comp, const nlohmann::json& noise) {
+  f.write(g + "/strain", iso.strain, "1 (engineering, each box edge; < 0 compression)");
+  f.write(g + "/" + ts::kRho.name, iso.rho, ts::kRho.units);
+  f.write(g + "/" + ts::kE.name, iso.E, ts::kE.units);
+  f.write(g + "/" + ts::kP.name, iso.P, ts::kP.units);
+  f.write(g + "/" + ts::kT.name, iso.T, ts::kT.units);
+  f.write(g + "/" + ts::kK.name, iso.K, ts::kK.units);
+  for (const RawColumn& col : kRawColumns) f.write(g + "/raw/" + col.name, iso.raw.*col.member, col.units);
+  f.set_attr(g + "/raw", "description",
+             "block averages as measured; the isotherm's rho E P T K are the canonical estimators at T_target_K: "
+             "E = <PE>/N - E0 + 3/2 k_B T, P = <P_virial> + N k_B T / V, T = T_target_K");
+  f.set_attr(g, "T_target_K", iso.T_K);
+  f.set_attr(g, "rho0_kg_m3", comp.rho0);
+  for (const auto& [key, v] : noise.items()) f.set_attr(g, "noise_" + key, v.get<double>());
+}
+
+std::vector<IsothermView> views(const std::vector<Isotherm>& isos, bool raw) {
+  std::vector<IsothermView> v;
+  for (const Isotherm& i : isos) v.push_back({i.T_K, &i.rho, raw ? &i.raw.E : &i.E, raw ? &i.raw.P : &i.P});
+  std::sort(v.begin(), v.end(), [](const IsothermView& a, const IsothermView& b) { return a.T_K < b.T_K; });
+  return v;
+}
+
+// Gamma between neighbouring training isotherms from their smooth curves; its noise from the
+// unsmoothed (block-interpolated) differences, canonical against raw.
+nlohmann::json write_grueneisen(h5::File& f, const std::vector<Isotherm>& isos) {
+  const GrueneisenData g = grueneisen_from_isotherms(views(isos, false), kNoisePoints, kNoiseDegree, kGrueneisenStride);
+  const std::string G = ts::kGrueneisenGroup;
+  const std::vector<double>* cols[6] = {&g.rho, &g.E, &g.P, &g.Gamma, &g.T_low, &g.T_high};
+  for (size_t q = 0; q < ts::kGrueneisenQuantities.size(); ++q)
+    f.write(G + "/" + ts::kGrueneisenQuantities[q].name, *cols[q], ts::kGrueneisenQuantities[q].units);
+  f.set_attr(G, "description",
+             "Gamma = (1/rho) dP/dE at fixed rho: (P_high - P_low) / (rho (E_high - E_low)) between neighbouring "
+             "training isotherms T_low < T_high, each evaluated at rho by a local quadratic over its 21 nearest "
+             "blocks; E and P are the two isotherms' mean there");
+  auto pointwise_noise = [&](bool raw) {
+    const GrueneisenData p = grueneisen_from_isotherms(views(isos, raw), 2, 1, 1);
+    double ss = 0;
+    long n = 0;
+    for (size_t a = 0; a < p.rho.size();) {  // one pair of isotherms at a time
+      size_t b = a;
+      while (b < p.rho.size() && p.T_low[b] == p.T_low[a]) ++b;
+      const std::vector<double> r(p.rho.begin() + a, p.rho.begin() + b), G(p.Gamma.begin() + a, p.Gamma.begin() + b);
+      const double s = local_fit_noise(r, G, kNoisePoints, kNoiseDegree);
+      ss += s * s * static_cast<double>(b - a), n += static_cast<long>(b - a);
+      a = b;
+    }
+    return n ? std::sqrt(ss / n) : 0.0;
+  };
+  const nlohmann::json noise = {{"pointwise_Gamma", pointwise_noise(false)}, {"raw_pointwise_Gamma", pointwise_noise(true)}};
+  for (const auto& [key, v] : noise.items()) f.set_attr(G, "noise_" + key, v.get<double>());
+  return noise;
+}
+
+// The 300 K zero-pressure point: rho and K interpolated where P changes sign.
+void zero_pressure_point(const Isotherm& iso, MergeSummary& sum) {
+  for (size_t i = 1; i < iso.P.size(); ++i)
+    if ((iso.P[i - 1] <= 0) != (iso.P[i] <= 0)) {
+      const double w = -iso.P[i - 1] / (iso.P[i] - iso.P[i - 1]);
+      sum.rho0_300K = iso.rho[i - 1] + w * (iso.rho[i] - iso.rho[i - 1]);
+      sum.K0_300K = iso.K[i - 1] + w * (iso.K[i] - iso.K[i - 1]);
+      return;
+    }
+}
+
+void write_pairs(h5::File& f, const std::string& group, const std::vector<Isotherm>& isos) {
+  if (isos.empty()) return;
+  const std::pair<ts::Quantity, std::vector<double> Isotherm::*> cols[] = {
+      {ts::kRho, &Isotherm::rho}, {ts::kE, &Isotherm::E}, {ts::kP, &Isotherm::P}, {ts::kT, &Isotherm::T}, {ts::kK, &Isotherm::K}};
+  static_assert(std::size(cols) == ts::kPairQuantities.size());
+  for (const auto& [q, member] : cols) {
+    std::vector<double> all;
+    for (const Isotherm& i : isos) all.insert(all.end(), (i.*member).begin(), (i.*member).end());
+    f.write(group + "/" + q.name, all, q.units);
+  }
+}
+
+void write_metadata(h5::File& f, const MdConfig& c, const StaticReference& ref, double natoms, int lammps_version) {
+  f.ensure_group("/reference");
+  f.set_attr("/reference", "a0_m", ref.a0_m);
+  f.set_attr("/reference", "E0_J_per_atom", ref.E0_J_per_atom);
+  f.set_attr("/reference", "description", "static 0 K zero-pressure crystal of the same force field; E is measured from it");
+  f.set_attr("/", ts::kFormatVersionAttr, static_cast<double>(ts::kFormatVersion));
+  const auto prov = provenance_record("md-isotherms");
+  f.set_attr("/", "provenance", prov.dump());
+  f.set_attr("/", "config", c.source.dump(2));
+  f.set_attr("/", "config_path", c.source_path);
+  f.set_attr("/", "potential_file", c.potential_file);
+  f.set_attr("/", "potential_sha256", sha256_file(c.potential_file));
+  f.set_attr("/", "pair_style", c.pair_style);
+  f.set_attr("/", "natoms", natoms);
+  f.set_attr("/", "strain_rate_per_s", c.strain_rate_per_s);
+  f.set_attr("/", "seed", static_cast<double>(c.seed));
+  f.set_attr("/", "lammps_version", static_cast<double>(lammps_version));
+  f.set_attr("/", "units", "SI: rho kg/m^3, E J/kg from the static 0 K crystal, P Pa, T K, K Pa, Gamma 1");
+  f.set_attr("/", "estimators",
+             "canonical at the thermostat's T: T = T_target; E = <PE>/N - E0 + 3/2 k_B T per atom (classical "
+             "equipartition); P = <P_virial> + N k_B T / V. The measured block values are under <isotherm>/raw/");
 }
 }  // namespace
 
@@ -105,7 +256,8 @@ MergeSummary merge_parts(const std::string& out, const std::string& parts_dir, c
   MergeSummary sum;
   write_atomically(out, [&](const std::filesystem::path& tmp) {
     auto f = h5::File::create(tmp.string());
-    std::vector<double> d[2][5];  // [training|validation][rho E P T K]
+    std::vector<Isotherm> sets[2];  // training, validation
+    nlohmann::json noise = nlohmann::json::object();
     double natoms = 0;
     for (const RunKey& k : runs) {
       if (k.branch != Branch::Compression) continue;
@@ -114,55 +266,26 @@ MergeSummary merge_parts(const std::string& out, const std::string& parts_dir, c
       const Curve comp = read_part(parts_dir + "/" + k.name() + ".h5");
       const Curve tens = read_part(parts_dir + "/" + tk.name() + ".h5");
       natoms = comp.natoms;
-      const Isotherm iso = join(tens, comp, c.fit_points);
-      const std::string g = std::string(k.validation ? "/validation/isotherms/" : "/isotherms/") + "T" +
-                            std::to_string(static_cast<long>(std::lround(k.T_K))) + "K";
-      f.write(g + "/strain", iso.strain, "1 (engineering, each box edge; < 0 compression)");
-      f.write(g + "/rho", iso.rho, "kg/m^3");
-      f.write(g + "/E", iso.E, "J/kg");
-      f.write(g + "/P", iso.P, "Pa");
-      f.write(g + "/T", iso.T, "K");
-      f.write(g + "/K", iso.K, "Pa");
-      f.set_attr(g, "T_target_K", k.T_K);
-      f.set_attr(g, "rho0_kg_m3", comp.rho0);
-      auto& dst = d[k.validation ? 1 : 0];
-      const std::vector<double>* src[5] = {&iso.rho, &iso.E, &iso.P, &iso.T, &iso.K};
-      for (int q = 0; q < 5; ++q) dst[q].insert(dst[q].end(), src[q]->begin(), src[q]->end());
-      if (std::fabs(k.T_K - 300) < 1e-9) {
-        // zero-pressure point: interpolate rho and K where P changes sign
-        for (size_t i = 1; i < iso.P.size(); ++i)
-          if ((iso.P[i - 1] <= 0) != (iso.P[i] <= 0)) {
-            const double w = -iso.P[i - 1] / (iso.P[i] - iso.P[i - 1]);
-            sum.rho0_300K = iso.rho[i - 1] + w * (iso.rho[i] - iso.rho[i - 1]);
-            sum.K0_300K = iso.K[i - 1] + w * (iso.K[i] - iso.K[i - 1]);
-            break;
-          }
-      }
+      Isotherm iso = join(k.T_K, tens, comp, c.fit_points);
+      const std::string name = "T" + std::to_string(static_cast<long>(std::lround(k.T_K))) + "K";
+      const nlohmann::json n = isotherm_noise(iso);
+      noise[(k.validation ? "validation/" : "") + name] = n;
+      write_isotherm(f, std::string(k.validation ? ts::kValidationIsotherms : ts::kIsotherms) + "/" + name, iso, comp, n);
+      if (std::fabs(k.T_K - 300) < 1e-9) zero_pressure_point(iso, sum);
+      sets[k.validation ? 1 : 0].push_back(std::move(iso));
     }
-    const char* names[5] = {"rho", "E", "P", "T", "K"};
-    const char* units[5] = {"kg/m^3", "J/kg", "Pa", "K", "Pa"};
-    for (int s = 0; s < 2; ++s) {
-      if (d[s][0].empty()) continue;
-      for (int q = 0; q < 5; ++q) f.write(std::string(s ? "/validation/dataset/" : "/dataset/") + names[q], d[s][q], units[q]);
-    }
-    sum.training_pairs = static_cast<long>(d[0][0].size());
-    sum.validation_pairs = static_cast<long>(d[1][0].size());
-    f.ensure_group("/reference");
-    f.set_attr("/reference", "a0_m", ref.a0_m);
-    f.set_attr("/reference", "E0_J_per_atom", ref.E0_J_per_atom);
-    f.set_attr("/reference", "description", "static 0 K zero-pressure crystal of the same force field; E is measured from it");
-    const auto prov = provenance_record("md-isotherms");
-    f.set_attr("/", "provenance", prov.dump());
-    f.set_attr("/", "config", c.source.dump(2));
-    f.set_attr("/", "config_path", c.source_path);
-    f.set_attr("/", "potential_file", c.potential_file);
-    f.set_attr("/", "potential_sha256", sha256_file(c.potential_file));
-    f.set_attr("/", "pair_style", c.pair_style);
-    f.set_attr("/", "natoms", natoms);
-    f.set_attr("/", "strain_rate_per_s", c.strain_rate_per_s);
-    f.set_attr("/", "seed", static_cast<double>(c.seed));
-    f.set_attr("/", "lammps_version", static_cast<double>(lammps_version));
-    f.set_attr("/", "units", "SI: rho kg/m^3, E J/kg from the static 0 K crystal, P Pa, T K, K Pa");
+    write_pairs(f, ts::kTrainingGroup, sets[0]);
+    write_pairs(f, ts::kValidationGroup, sets[1]);
+    for (int s = 0; s < 2; ++s)
+      for (const Isotherm& i : sets[s]) (s ? sum.validation_pairs : sum.training_pairs) += static_cast<long>(i.rho.size());
+    noise["grueneisen"] = write_grueneisen(f, sets[0]);
+    sum.noise = noise;
+    f.set_attr("/", "noise", noise.dump());
+    f.set_attr("/", "noise_definition",
+               "RMS residual of each block value about a local quadratic in rho over its 21 nearest other blocks "
+               "along the isotherm (SI units as in the key); raw_* for the measured block values, the others for "
+               "the canonical estimators; grueneisen: the same for Gamma from block-interpolated differences");
+    write_metadata(f, c, ref, natoms, lammps_version);
   });
   return sum;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Per-run part files (written as each run finishes, so an interrupted job loses nothing) and
 // the merge of all parts into the stage's HDF5 training set. Layout: README.md, "md stage".
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ StaticReference read_reference(const std::string& path);
 struct MergeSummary {
   long training_pairs = 0, validation_pairs = 0;
   double rho0_300K = 0, K0_300K = 0;  // zero-pressure density and bulk modulus at 300 K, if run
+  nlohmann::json noise;               // per isotherm, as in the file's `noise` attribute
 };
 
 MergeSummary merge_parts(const std::string& out, const std::string& parts_dir, const MdConfig& c,

@@ -143,6 +143,17 @@ int run(int argc, char** argv, int rank, int size) {
     if (s.rho0_300K > 0)
       std::printf("md-isotherms: 300 K zero-pressure density %.1f kg/m^3, bulk modulus %.1f GPa\n", s.rho0_300K,
                   s.K0_300K / 1e9);
+    // block scatter about the smooth isotherm, canonical estimators (raw block values in brackets)
+    for (const auto& [name, n] : s.noise.items()) {
+      if (!n.contains("P_Pa")) continue;
+      std::printf("md-isotherms: noise %-16s P %.3f (%.3f) GPa, E %.3f (%.3f) kJ/kg, T %.2f (%.2f) K, K %.2f (%.2f) GPa\n",
+                  name.c_str(), n["P_Pa"].get<double>() / 1e9, n["raw_P_Pa"].get<double>() / 1e9,
+                  n["E_J_per_kg"].get<double>() / 1e3, n["raw_E_J_per_kg"].get<double>() / 1e3, n["T_K"].get<double>(),
+                  n["raw_T_K"].get<double>(), n["K_Pa"].get<double>() / 1e9, n["raw_K_Pa"].get<double>() / 1e9);
+    }
+    if (s.noise.contains("grueneisen"))
+      std::printf("md-isotherms: noise of block-interpolated Gamma %.3f (%.3f)\n",
+                  s.noise["grueneisen"]["pointwise_Gamma"].get<double>(), s.noise["grueneisen"]["raw_pointwise_Gamma"].get<double>());
   }
   return 0;
 }

@@ -1,5 +1,5 @@
-add_executable(test_md test_main_mpi.cpp test_md_config.cpp test_curve_reduction.cpp test_force_field.cpp
-               test_md_isotherms_cli.cpp)
+add_executable(test_md test_main_mpi.cpp test_md_config.cpp test_curve_reduction.cpp test_curve_smoothing.cpp
+               test_grueneisen_data.cpp test_canonical_estimators.cpp test_force_field.cpp test_md_isotherms_cli.cpp)
 target_link_libraries(test_md PRIVATE annsph_md annsph_eos annsph_test_support GTest::gtest)
 target_compile_definitions(test_md PRIVATE MD_ISOTHERMS_EXE="$<TARGET_FILE:md-isotherms>"
                            MD_PRESETS_DIR="${CMAKE_SOURCE_DIR}/md/presets")

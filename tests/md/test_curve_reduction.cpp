@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "curve_reduction.hpp"
@@ -29,7 +30,26 @@ TEST(CurveReduction, CavitationCutKeepsPointsBeforeTheVoid) {
   for (int i = 0; i < 50; ++i) P.push_back(-0.4e9 * i);  // tension builds to -19.6 GPa
   P.push_back(-5e9);                                     // void: tension released
   P.push_back(-3e9);
-  EXPECT_EQ(cavitation_cut(P, 0.25e9), 49);
+  EXPECT_EQ(cavitation_cut(P, CavitationRule{}), 49);
   P.resize(50);
-  EXPECT_EQ(cavitation_cut(P, 0.25e9), 50);  // no cavitation seen: keep everything
+  EXPECT_EQ(cavitation_cut(P, CavitationRule{}), 50);  // no cavitation seen: keep everything
+}
+
+TEST(CurveReduction, CavitationCutAgreesWithTheRunsStopRuleBlockByBlock) {
+  // what run_branch does: stop at the first block the rule calls released
+  const CavitationRule rule;
+  std::vector<double> P;
+  for (int i = 0; i < 30; ++i) P.push_back(-0.2e9 * i + (i % 3 == 0 ? 0.1e9 : 0));  // noisy build-up to -5.8 GPa
+  P.push_back(-4.8e9);  // released by 17 %: not yet
+  P.push_back(-4.0e9);  // by 31 %: cavitated
+  double Pmin = 0;
+  long stop = -1;
+  for (long k = 0; k < static_cast<long>(P.size()) && stop < 0; ++k) {
+    if (rule.released(Pmin, P[k])) stop = k;
+    Pmin = std::min(Pmin, P[k]);
+  }
+  ASSERT_EQ(stop, 31);
+  EXPECT_EQ(cavitation_cut(P, rule), 29);  // the most negative block before the release, excluded
+  // small releases at low tension are noise, not a void
+  EXPECT_EQ(cavitation_cut({-0.2e9, -0.5e9, -0.3e9, -0.9e9, -0.6e9}, rule), 5);
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "annsph/common/hdf5_io.hpp"
@@ -68,6 +69,30 @@ TEST_F(MdIsotherms, TinyIsothermIsPhysicalAndInSI) {
   EXPECT_EQ(f.attr_string("/dataset/P", "units"), "Pa");
   EXPECT_EQ(f.attr_string("/", "potential_file"), "/usr/share/lammps/potentials/Cu_mishin1.eam.alloy");
   EXPECT_NE(output->find("training pairs"), std::string::npos);
+}
+
+TEST_F(MdIsotherms, CanonicalIsothermsKeepTheirRawBlocksAndGiveCoppersGrueneisen) {
+  const auto f = h5::File::open_read((*dir / "a.h5").string());
+  EXPECT_EQ(f.attr_double("/", "format_version"), 2);
+  const auto T = f.read("/isotherms/T600K/T"), Traw = f.read("/isotherms/T600K/raw/T");
+  ASSERT_EQ(T.size(), Traw.size());
+  double mean = 0;
+  for (size_t i = 0; i < T.size(); ++i) EXPECT_EQ(T[i], 600), mean += Traw[i] / static_cast<double>(T.size());
+  EXPECT_NEAR(mean, 600, 30);  // the kinetic temperature scatters about the thermostat's
+  for (const char* d : {"P", "P_virial", "E", "PE", "KE"})
+    EXPECT_EQ(f.length(std::string("/isotherms/T600K/raw/") + d), static_cast<long>(T.size())) << d;
+  // T's block scatter is gone; E's is smaller than the block's total energy's
+  EXPECT_NEAR(f.attr_double("/isotherms/T600K", "noise_T_K"), 0.0, 1e-9);
+  EXPECT_GT(f.attr_double("/isotherms/T600K", "noise_raw_T_K"), 10.0);
+  EXPECT_LT(f.attr_double("/isotherms/T600K", "noise_E_J_per_kg"), f.attr_double("/isotherms/T600K", "noise_raw_E_J_per_kg"));
+  // copper's Grueneisen parameter is about 2; 108 atoms scatter, so the median is the test
+  auto G = f.read("/grueneisen/Gamma");
+  ASSERT_GT(G.size(), 5u);
+  EXPECT_EQ(f.attr_string("/grueneisen/Gamma", "units"), "1");
+  std::nth_element(G.begin(), G.begin() + G.size() / 2, G.end());
+  EXPECT_GT(G[G.size() / 2], 1.5);
+  EXPECT_LT(G[G.size() / 2], 2.5);
+  for (double t : f.read("/grueneisen/T_low")) EXPECT_EQ(t, 300);
 }
 
 TEST_F(MdIsotherms, InterruptedRunResumesToTheSameData) {

@@ -168,3 +168,16 @@ TEST(EosTrainOptimisers, AdamAndLbfgsAlsoFit) {
     EXPECT_LT(sc["errors"]["train"]["P"]["mean"].get<double>(), 0.03) << opt;
   }
 }
+
+TEST_F(EosTrain, TrainingSetFromANewerMdStageIsRefusedNamingTheAttribute) {
+  const std::string p = (*dir / "newer.h5").string();
+  {
+    auto f = h5::File::create(p);
+    write_isotherms(f, "/dataset", SyntheticEos(), kTemps, 240);
+    f.set_attr("/", "format_version", 99.0);
+  }
+  CommandResult r;
+  train(*dir, p, "{}", r);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/format_version is 99"), std::string::npos) << r.output;
+}

@@ -7,25 +7,33 @@
 
 #include "annsph/common/error.hpp"
 #include "annsph/common/hdf5_io.hpp"
+#include "annsph/common/training_set_schema.hpp"
 
 namespace annsph::trainer {
 
 RawSet read_raw_set(const std::string& path, const std::string& group, bool required) {
+  namespace ts = training_set;
   const auto f = h5::File::open_read(path);
+  // files without the attribute are version 1, whose /dataset layout is the same
+  if (f.has_attr("/", ts::kFormatVersionAttr)) {
+    const double v = f.attr_double("/", ts::kFormatVersionAttr);
+    if (!(v >= 1 && v <= ts::kFormatVersion))
+      throw InputError(path + ": attribute /" + ts::kFormatVersionAttr + " is " + std::to_string(std::lround(v)) +
+                       ", expected 1 to " + std::to_string(ts::kFormatVersion) + " (a newer md-isotherms wrote it?)");
+  }
   RawSet d;
   if (!f.exists(group)) {
     if (required) throw InputError(path + ": " + group + ": group missing (expected the md stage's training set)");
     return d;
   }
   std::vector<double>* dst[5] = {&d.rho, &d.E, &d.P, &d.T, &d.K};
-  const char* names[5] = {"rho", "E", "P", "T", "K"};
-  const char* units[5] = {"kg/m^3", "J/kg", "Pa", "K", "Pa"};
-  for (int q = 0; q < 5; ++q) {
-    const std::string ds = group + "/" + names[q];
+  for (size_t q = 0; q < ts::kPairQuantities.size(); ++q) {
+    const ts::Quantity& qty = ts::kPairQuantities[q];
+    const std::string ds = group + "/" + qty.name;
     if (!f.exists(ds)) throw InputError(path + ": " + ds + ": dataset missing");
     *dst[q] = f.read(ds);
-    if (f.has_attr(ds, "units") && f.attr_string(ds, "units") != units[q])
-      throw InputError(path + ": " + ds + ": units are '" + f.attr_string(ds, "units") + "', expected '" + units[q] + "'");
+    if (f.has_attr(ds, ts::kUnitsAttr) && f.attr_string(ds, ts::kUnitsAttr) != qty.units)
+      throw InputError(path + ": " + ds + ": units are '" + f.attr_string(ds, ts::kUnitsAttr) + "', expected '" + qty.units + "'");
     for (size_t i = 0; i < dst[q]->size(); ++i)
       if (!std::isfinite((*dst[q])[i]))
         throw InputError(path + ": " + ds + ": entry " + std::to_string(i) + " is not finite");
