@@ -77,7 +77,10 @@ TEST_F(MdIsotherms, CanonicalIsothermsKeepTheirRawBlocksAndGiveCoppersGrueneisen
   const auto T = f.read("/isotherms/T600K/T"), Traw = f.read("/isotherms/T600K/raw/T");
   ASSERT_EQ(T.size(), Traw.size());
   double mean = 0;
-  for (size_t i = 0; i < T.size(); ++i) EXPECT_EQ(T[i], 600), mean += Traw[i] / static_cast<double>(T.size());
+  for (size_t i = 0; i < T.size(); ++i) {
+    EXPECT_EQ(T[i], 600);
+    mean += Traw[i] / static_cast<double>(T.size());
+  }
   EXPECT_NEAR(mean, 600, 30);  // the kinetic temperature scatters about the thermostat's
   for (const char* d : {"P", "P_virial", "E", "PE", "KE"})
     EXPECT_EQ(f.length(std::string("/isotherms/T600K/raw/") + d), static_cast<long>(T.size())) << d;
