@@ -1,5 +1,6 @@
 # solver: SPH Taylor impact. sph/ (kernel, neighbours, sums, rod), material/ (EOS adapters,
-# elastic, j2, dislocation/), parallel/ (MPI slabs and halos), scene/ (JSON), run/ (step and shot), io/ (outputs).
+# elastic, j2, dislocation/), parallel/ (MPI slabs and halos), scene/ (JSON), run/ (the step: integrators/,
+# the run state), io/ (file formats), shot/ (the loop of a shot and its outputs).
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   sph/particles.cpp sph/kernel_normalisation.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
@@ -7,7 +8,10 @@ add_library(annsph_solver STATIC
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
   parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
-  scene/scene.cpp run/simulation.cpp run/shot_runner.cpp io/snapshot_xyz.cpp io/checkpoint.cpp)
+  scene/scene.cpp run/simulation.cpp
+  run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp
+  io/snapshot_xyz.cpp io/checkpoint.cpp
+  shot/timeseries.cpp shot/output_schedule.cpp shot/summary.cpp shot/restart.cpp shot/shot_runner.cpp)
 # The pair sums are explicit SIMD (std::experimental::simd, sph/rates.cpp); these flags let GCC keep
 # sqrt inline (no errno) and fuse the scalar tails. The order of every sum is still fixed at compile
 # time, so results stay deterministic and independent of the thread and rank count.

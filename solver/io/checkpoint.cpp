@@ -11,8 +11,7 @@ struct Named {
   sph::Field* f;
   const char* units;
 };
-std::vector<Named> fields(run::Simulation& sim) {
-  auto& p = sim.particles();
+std::vector<Named> fields(sph::Particles& p, material::Material& m, sph::Tensor& correction) {
   std::vector<Named> v;
   const char* ax = "xyz";
   for (int d = 0; d < 3; ++d) v.push_back({std::string("x_") + ax[d], &p.x[d], "m"});
@@ -22,47 +21,73 @@ std::vector<Named> fields(run::Simulation& sim) {
   for (int k = 0; k < 9; ++k) v.push_back({"u_" + std::to_string(k), &p.u[k], "1"});
   for (int k = 0; k < 9; ++k) v.push_back({"w_" + std::to_string(k), &p.w[k], "1"});
   for (int k = 0; k < 9; ++k) v.push_back({"S_" + std::to_string(k), &p.S[k], "Pa"});
-  for (int k = 0; k < 9; ++k) v.push_back({"gradient_correction_" + std::to_string(k), &sim.gradient_correction()[k], "1"});
-  auto st = sim.material().state();
-  auto names = sim.material().state_names();
+  for (int k = 0; k < 9; ++k) v.push_back({"gradient_correction_" + std::to_string(k), &correction[k], "1"});
+  auto st = m.state();
+  auto names = m.state_names();
   for (size_t k = 0; k < st.size(); ++k) v.push_back({"material/" + names[k], st[k], "SI"});
   return v;
 }
+
+void write_state(h5::File& f, const run::RunState& s) {
+  f.set_attr("/", "time_s", s.clock.time);
+  f.set_attr("/", "step", static_cast<double>(s.clock.steps));
+  f.set_attr("/", "last_dt_s", s.clock.last_dt);
+  f.set_attr("/", "energy_initial_J", s.energy.initial_total);
+  f.set_attr("/", "energy_stored_J", s.energy.stored);
+  f.set_attr("/", "energy_anvil_loss_J", s.energy.anvil_loss);
+  f.set_attr("/", "initial_kinetic_J", s.energy.initial_kinetic);
+  f.set_attr("/", "gauge_dz_m", s.gauge.dz_offset);
+  f.set_attr("/", "gauge_dd_m", s.gauge.dd_offset);
+  f.set_attr("/", "eos_out_of_range_queries", static_cast<double>(s.stats.eos_out_of_range));
+  f.set_attr("/", "plasticity_substeps", static_cast<double>(s.stats.plastic_substeps));
+  f.set_attr("/", "neighbour_builds", static_cast<double>(s.stats.neighbour_builds));
+  f.set_attr("/", "peak_face_strain_rate_per_s", s.stats.peak_face_strain_rate);
+  f.set_attr("/", "peak_temperature_K", s.stats.peak_temperature);
+}
+
+// Checkpoints from before the statistics were stored continue with them counted from the restart.
+void read_state(const h5::File& f, run::RunState& s) {
+  const auto opt = [&](const char* name, double fallback) { return f.has_attr("/", name) ? f.attr_double("/", name) : fallback; };
+  s.clock.time = f.attr_double("/", "time_s");
+  s.clock.steps = static_cast<long>(f.attr_double("/", "step"));
+  s.clock.last_dt = opt("last_dt_s", 0.0);
+  s.energy.initial_kinetic = f.attr_double("/", "initial_kinetic_J");
+  s.energy.initial_total = opt("energy_initial_J", 0.0);
+  s.energy.stored = opt("energy_stored_J", 0.0);
+  s.energy.anvil_loss = opt("energy_anvil_loss_J", 0.0);
+  s.gauge = {f.attr_double("/", "gauge_dz_m"), f.attr_double("/", "gauge_dd_m")};
+  s.stats.eos_out_of_range = static_cast<long>(opt("eos_out_of_range_queries", 0.0));
+  s.stats.plastic_substeps = static_cast<long>(opt("plasticity_substeps", 0.0));
+  s.stats.neighbour_builds = static_cast<long>(opt("neighbour_builds", 0.0));
+  s.stats.peak_face_strain_rate = opt("peak_face_strain_rate_per_s", 0.0);
+  s.stats.peak_temperature = opt("peak_temperature_K", 0.0);
+}
 }  // namespace
 
-void write_checkpoint(const std::string& path, run::Simulation& sim) {
-  const auto eb = sim.energy_budget();  // collective, like the gather: every rank calls this function
-  sim.sync_state();
-  if (sim.comm().rank() != 0) return;
+void write_checkpoint(const std::string& path, sph::Particles& p, material::Material& m, const run::RunState& s,
+                      const std::string& scene) {
+  sph::Tensor correction = s.gradient_correction;
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     auto f = h5::File::create(tmp.string());
-    for (const auto& n : fields(sim)) f.write("/" + n.name, *n.f, n.units);
+    for (const auto& n : fields(p, m, correction)) f.write("/" + n.name, *n.f, n.units);
     // where the neighbour list was built, so that a restart rebuilds the very same list
     f.ensure_group("/neighbours");
     const char* ax = "xyz";
-    for (int d = 0; d < 3; ++d)
-      f.write(std::string("/neighbours/x_build_") + ax[d], sim.neighbours().build_positions()[d], "m");
-    f.set_attr("/", "time_s", sim.time());
-    f.set_attr("/", "step", static_cast<double>(sim.steps()));
-    f.set_attr("/", "last_dt_s", sim.last_dt());
-    f.set_attr("/", "energy_initial_J", sim.initial_energy());
-    f.set_attr("/", "energy_stored_J", eb.stored);
-    f.set_attr("/", "energy_anvil_loss_J", eb.anvil_loss);
-    f.set_attr("/", "initial_kinetic_J", sim.initial_kinetic());
-    f.set_attr("/", "gauge_dz_m", sim.gauge().dz_offset);
-    f.set_attr("/", "gauge_dd_m", sim.gauge().dd_offset);
-    f.set_attr("/", "particles", static_cast<double>(sim.particles().n));
-    f.set_attr("/", "material", sim.material().name());
-    f.set_attr("/", "scene", sim.scene().source.dump());
+    for (int d = 0; d < 3; ++d) f.write(std::string("/neighbours/x_build_") + ax[d], s.build_positions[d], "m");
+    write_state(f, s);
+    f.set_attr("/", "particles", static_cast<double>(p.n));
+    f.set_attr("/", "material", m.name());
+    f.set_attr("/", "scene", scene);
   });
 }
 
-void read_checkpoint(const std::string& path, run::Simulation& sim) {
+run::RunState read_checkpoint(const std::string& path, sph::Particles& p, material::Material& m) {
   const auto f = h5::File::open_read(path);
-  if (static_cast<std::size_t>(f.attr_double("/", "particles")) != sim.particles().n ||
-      f.attr_string("/", "material") != sim.material().name())
+  if (static_cast<std::size_t>(f.attr_double("/", "particles")) != p.n || f.attr_string("/", "material") != m.name())
     throw InputError(path + ": checkpoint was written for another scene (particle count or material differ)");
-  for (const auto& n : fields(sim)) {
+  run::RunState s;
+  for (auto& c : s.gradient_correction) c.assign(p.n, 0.0);
+  for (const auto& n : fields(p, m, s.gradient_correction)) {
     auto v = f.read("/" + n.name);
     if (v.size() != n.f->size()) throw InputError(path + ": /" + n.name + ": wrong length");
     *n.f = std::move(v);
@@ -71,18 +96,12 @@ void read_checkpoint(const std::string& path, run::Simulation& sim) {
     const char* ax = "xyz";
     for (int d = 0; d < 3; ++d) {
       auto v = f.read(std::string("/neighbours/x_build_") + ax[d]);
-      if (v.size() != sim.particles().n) throw InputError(path + ": /neighbours: wrong length");
-      sim.restart_build_positions()[d] = std::move(v);
+      if (v.size() != p.n) throw InputError(path + ": /neighbours: wrong length");
+      s.build_positions[d] = std::move(v);
     }
   }
-  sim.set_time(f.attr_double("/", "time_s"), static_cast<long>(f.attr_double("/", "step")));
-  if (f.has_attr("/", "last_dt_s")) sim.set_last_dt(f.attr_double("/", "last_dt_s"));
-  sim.set_initial_kinetic(f.attr_double("/", "initial_kinetic_J"));
-  if (f.has_attr("/", "energy_initial_J"))
-    sim.set_energy_accounts(f.attr_double("/", "energy_initial_J"), f.attr_double("/", "energy_stored_J"),
-                            f.attr_double("/", "energy_anvil_loss_J"));
-  sim.set_gauge({f.attr_double("/", "gauge_dz_m"), f.attr_double("/", "gauge_dd_m")});
-  sim.refresh();
+  read_state(f, s);
+  return s;
 }
 
 }  // namespace annsph::io

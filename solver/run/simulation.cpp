@@ -16,25 +16,31 @@ namespace annsph::run {
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::unique_ptr<material::SolverEos> make_eos(const scene::Scene& s) {
+  if (s.eos == "ann") {
+    const eos::RangePolicy policy = eos::parse_range_policy(s.eos_policy);
+    // the kernel never throws inside a parallel loop: out-of-range states are counted and the
+    // "error" policy acts on the count after the call
+    auto e = eos::AnnEos::load(s.eos_file, policy == eos::RangePolicy::Clamp ? eos::RangePolicy::Clamp
+                                                                              : eos::RangePolicy::Warn);
+    return std::make_unique<material::AnnSolverEos>(std::move(e));
+  }
+  return std::make_unique<material::LinearEos>(s.linear_rho0, s.linear_K0, s.linear_cv, s.T0);
+}
+
+std::unique_ptr<material::Material> make_material(const scene::Scene& s) {
+  if (s.material == "dislocation") return std::make_unique<material::DislocationMaterial>(s.dislocation);
+  if (s.material == "j2") return std::make_unique<material::J2>(s.j2);
+  return std::make_unique<material::Elastic>(s.poisson);
+}
 }  // namespace
 
 Simulation::Simulation(scene::Scene s, parallel::Comm comm)
     : scene_(std::move(s)), comm_(comm), nl_(scene_.skin_fraction * scene_.spacing) {
-  if (scene_.eos == "ann") {
-    policy_ = eos::parse_range_policy(scene_.eos_policy);
-    // the kernel never throws inside a parallel loop: out-of-range states are counted and the
-    // "error" policy acts on the count after the call
-    auto e = eos::AnnEos::load(scene_.eos_file, policy_ == eos::RangePolicy::Clamp ? eos::RangePolicy::Clamp
-                                                                                 : eos::RangePolicy::Warn);
-    eos_ = std::make_unique<material::AnnSolverEos>(std::move(e));
-  } else {
-    policy_ = eos::RangePolicy::Warn;
-    eos_ = std::make_unique<material::LinearEos>(scene_.linear_rho0, scene_.linear_K0, scene_.linear_cv, scene_.T0);
-  }
-  if (scene_.material == "dislocation") material_ = std::make_unique<material::DislocationMaterial>(scene_.dislocation);
-  else if (scene_.material == "j2") material_ = std::make_unique<material::J2>(scene_.j2);
-  else material_ = std::make_unique<material::Elastic>(scene_.poisson);
-
+  eos_ = make_eos(scene_);
+  material_ = make_material(scene_);
+  integrator_ = make_integrator(scene_.integrator);
   sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);  // every rank places all, identically
   ranges_ = parallel::block_partition(p_.n, comm_.size());
   p_.first = ranges_[comm_.rank()].first;
@@ -45,25 +51,34 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   std::fill(p_.rho.begin(), p_.rho.end(), init.rho);
   std::fill(p_.E.begin(), p_.E.end(), init.E);
   std::fill(p_.v[2].begin(), p_.v[2].end(), -scene_.impact_velocity);
-  z_wall_ = scene_.spacing / 4;  // particle centres stay half a plane spacing above the anvil
+  anvil_.z_wall = scene_.spacing / 4;  // particle centres stay half a plane spacing above the anvil
   rates_.resize(p_.n);
   material_->initialise(p_, scene_.orientation_seed);
-  eos_outside_ += eos_->evaluate(p_);
+  stats_.eos_out_of_range += eos_->evaluate(p_);
   gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter);
-  ke0_ = diagnostics().kinetic;  // every rank holds the whole initial state
-  e0_ = energy_budget().total();
+  energy_.initial_kinetic = diagnostics().kinetic;  // every rank holds the whole initial state
+  energy_.initial_total = energy_budget().total();
   build_neighbours(p_.x);
   exchange(force_fields());
   // the first force pass needs the correction of the initial geometry
   sph::compute_kinematics(p_, nl_, scene_.gradient_correction, 0.0, rates_);
 }
 
-void Simulation::refresh() {
-  synced_ = false;  // a checkpoint was just read; P and T are evaluated for the owned particles only
+RunState Simulation::run_state() {
+  sync_state();
+  return {clock_, energy_, stats_, gauge_, rates_.A, nl_.build_positions()};
+}
+
+void Simulation::restore(RunState s) {
+  clock_ = s.clock;
+  energy_ = s.energy;
+  gauge_ = s.gauge;
+  if (s.gradient_correction[0].size() == p_.n) rates_.A = std::move(s.gradient_correction);
+  synced_ = false;  // P and T are evaluated for the owned particles only
   eos_->evaluate(p_);
-  if (restart_x_build_[0].size() == p_.n) build_neighbours(restart_x_build_);
-  else build_neighbours(p_.x);  // checkpoint without build positions: same physics, round-off differs
-  restart_x_build_ = {};
+  if (s.build_positions[0].size() == p_.n) build_neighbours(s.build_positions);
+  else build_neighbours(p_.x);  // state without build positions: same physics, round-off differs
+  stats_ = s.stats;             // the rebuild reconstructs the stored list: not a build of the run
 }
 
 Diagnostics Simulation::diagnostics() const {
@@ -96,8 +111,8 @@ EnergyBudget Simulation::energy_budget() const {
   b.kinetic = kinetic_energy();
   b.internal = p_.mass * comm_.sum(ie);
   b.elastic = p_.mass * comm_.sum(el);
-  b.stored = stored_;
-  b.anvil_loss = anvil_loss_;
+  b.stored = energy_.stored;
+  b.anvil_loss = energy_.anvil_loss;
   return b;
 }
 
@@ -107,7 +122,7 @@ void Simulation::account_stored_work(double dt) {
   double s = 0;
 #pragma omp parallel for schedule(static) reduction(+ : s)
   for (std::size_t i = p_.first; i < p_.last; ++i) s += p_.wdot_work[i];
-  stored_ += p_.mass * comm_.sum(s) * (1 / hf - 1) * dt;
+  energy_.stored += p_.mass * comm_.sum(s) * (1 / hf - 1) * dt;
 }
 
 double Simulation::kinetic_energy() const {
@@ -124,15 +139,17 @@ double Simulation::max_temperature() const {
 }
 
 // checked every step: only the kinetic energy, not the full diagnostics
-bool Simulation::rod_at_rest() const { return kinetic_energy() < scene_.stop_kinetic_fraction * ke0_; }
+bool Simulation::rod_at_rest() const {
+  return kinetic_energy() < scene_.stop_kinetic_fraction * energy_.initial_kinetic;
+}
 
 bool Simulation::rod_left_anvil() const {
   double zmin = 1e300;
   bool falling = false;
   for (std::size_t i = p_.first; i < p_.last; ++i) zmin = std::min(zmin, p_.x[2][i]), falling |= p_.v[2][i] < 0;
-  if (comm_.min(zmin) < z_wall_ + 0.05 * scene_.spacing) return false;
+  if (comm_.min(zmin) < anvil_.z_wall + 0.05 * scene_.spacing) return false;
   if (comm_.any(falling)) return false;
-  return steps_ > 0;
+  return clock_.steps > 0;
 }
 
 std::optional<Failure> Simulation::check_state() const {
@@ -142,7 +159,7 @@ std::optional<Failure> Simulation::check_state() const {
     auto bad = [&](const char* q, double v) {
       std::ostringstream s;
       s << q << " = " << v;
-      return Failure{steps_, i, q, s.str()};
+      return Failure{clock_.steps, i, q, s.str()};
     };
     if (!std::isfinite(p_.rho[i])) return bad("density", p_.rho[i]);
     if (p_.rho[i] < rho_floor) return bad("density", p_.rho[i]);
@@ -152,156 +169,80 @@ std::optional<Failure> Simulation::check_state() const {
       if (!std::isfinite(p_.v[d][i])) return bad("velocity", p_.v[d][i]);
       if (!std::isfinite(p_.x[d][i]) || std::fabs(p_.x[d][i]) > far) return bad("position", p_.x[d][i]);
     }
-    if (p_.x[2][i] < z_wall_ - 1e-12) return bad("height above the anvil", p_.x[2][i]);
+    if (p_.x[2][i] < anvil_.z_wall - 1e-12) return bad("height above the anvil", p_.x[2][i]);
   }
   return std::nullopt;
 }
 
-std::optional<Failure> Simulation::step() {
-  synced_ = false;
-  const auto step0 = Clock::now();
-  const double mpi0 = comm_.seconds_in_mpi();
-  struct Busy {  // this rank's work in the step, for balance()
-    Simulation& s;
-    Clock::time_point t0;
-    double mpi0;
-    ~Busy() { s.busy_ += since(t0) - (s.comm_.seconds_in_mpi() - mpi0); }
-  } busy{*this, step0, mpi0};
-  auto t0 = Clock::now();
-  update_neighbours();
-  times_.neighbours += since(t0);
+std::optional<Failure> Simulation::check_eos_box() const {
+  const auto& box = dynamic_cast<material::AnnSolverEos&>(*eos_).eos();
+  for (std::size_t i = p_.first; i < p_.last; ++i)
+    if (!box.inside(p_.rho[i], p_.E[i])) {
+      std::ostringstream s;
+      s << "EOS queried outside its training box: rho = " << p_.rho[i] << " kg/m^3, E = " << p_.E[i] << " J/kg";
+      return Failure{clock_.steps, i, "EOS state", s.str()};
+    }
+  return std::nullopt;
+}
 
-  t0 = Clock::now();
-  const long outside = comm_.sum(eos_->evaluate(p_));
-  eos_outside_ += outside;
-  times_.eos += since(t0);
-  if (outside && scene_.eos_policy == "error") {
-    const auto& box = dynamic_cast<material::AnnSolverEos&>(*eos_).eos();
-    std::optional<Failure> f;
-    for (std::size_t i = p_.first; i < p_.last && !f; ++i)
-      if (!box.inside(p_.rho[i], p_.E[i])) {
-        std::ostringstream s;
-        s << "EOS queried outside its training box: rho = " << p_.rho[i] << " kg/m^3, E = " << p_.E[i] << " J/kg";
-        f = Failure{steps_, i, "EOS state", s.str()};
-      }
-    if ((f = agree(f))) return f;
-  }
+double Simulation::stable_dt() const {
   double cmax = 0;
   for (std::size_t i = p_.first; i < p_.last; ++i) cmax = std::max(cmax, p_.c[i]);
-  dt_ = scene_.cfl * p_.h / comm_.max(cmax);  // (38)
+  return scene_.cfl * p_.h / comm_.max(cmax);  // (38)
+}
 
-  material::StepStats ms = scene_.integrator == "leapfrog" ? leapfrog_step() : euler_step();
+StepContext Simulation::step_context() {
+  return {p_, rates_, nl_, *material_, scene_.gradient_correction, anvil_,
+          [this](const std::vector<sph::Field*>& f) { exchange(f); }, force_fields(), times_};
+}
+
+std::optional<Failure> Simulation::step() {
+  synced_ = false;
+  struct Busy {  // this rank's work in the step, for balance()
+    Simulation& s;
+    Clock::time_point t0 = Clock::now();
+    double mpi0 = s.comm_.seconds_in_mpi();
+    ~Busy() { s.busy_ += since(t0) - (s.comm_.seconds_in_mpi() - mpi0); }
+  } busy{*this};
+  {
+    PhaseTimer t(times_.neighbours);
+    update_neighbours();
+  }
+  long outside = 0;
+  {
+    PhaseTimer t(times_.eos);
+    outside = comm_.sum(eos_->evaluate(p_));
+    stats_.eos_out_of_range += outside;
+  }
+  if (outside && scene_.eos_policy == "error")
+    if (auto f = agree(check_eos_box())) return f;
+  const double dt = stable_dt();
+  StepContext c = step_context();
+  StepResult r = integrator_->advance(c, dt, clock_.last_dt, clock_.steps);
+  {
+    PhaseTimer t(times_.integrate);
+    energy_.anvil_loss += 0.5 * p_.mass * comm_.sum(r.anvil_v2);
+    account_stored_work(dt);
+    record_face_rate();
+  }
+  material::StepStats& ms = r.material;
   ms.substeps = comm_.sum(ms.substeps);
   ms.unconverged = comm_.sum(ms.unconverged);
-  substeps_ += ms.substeps;
-  dt_prev_ = dt_;
-  t_ += dt_;
-  ++steps_;
+  stats_.plastic_substeps += ms.substeps;
+  clock_.last_dt = dt;
+  clock_.time += dt;
+  ++clock_.steps;
   if (ms.unconverged) {
-    return Failure{steps_, 0, "plasticity sub-steps",
+    return Failure{clock_.steps, 0, "plasticity sub-steps",
                    std::to_string(ms.unconverged) + " particles hit the sub-step cap (max_substeps)"};
   }
-  return agree(check_state());
-}
-
-
-// The article's explicit Euler, or the symplectic Euler (positions with the new velocity). Both
-// advance stress and density with the velocity of the start of the step, which is why neither is
-// stable much beyond CFL 0.2 (the stress-velocity pair is integrated by explicit Euler).
-material::StepStats Simulation::euler_step() {
-  auto t0 = Clock::now();
-  exchange(force_fields());
-  sph::compute_rates(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
-  times_.sph += since(t0);
-
-  t0 = Clock::now();
-  const material::StepStats ms = material_->update(p_, rates_.L, dt_);
-  times_.material += since(t0);
-
-  t0 = Clock::now();
-  const bool euler = scene_.integrator == "euler";
-  const double zw = z_wall_, dt = dt_;
-  account_stored_work(dt);
-  double lost = 0;
-#pragma omp parallel for schedule(static) reduction(+ : lost)
-  for (std::size_t i = p_.first; i < p_.last; ++i) {
-    const double vz_arrival = p_.v[2][i];
-    for (int d = 0; d < 3; ++d) {
-      const double v_old = p_.v[d][i];
-      p_.v[d][i] += rates_.dv[d][i] * dt;
-      p_.x[d][i] += (euler ? v_old : p_.v[d][i]) * dt;  // explicit Euler (article) or symplectic
-    }
-    p_.rho[i] += rates_.drho[i] * dt;                    // (32)
-    p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt;    // (36)
-    if (p_.x[2][i] < zw) {  // rigid, impenetrable, frictionless anvil
-      p_.x[2][i] = zw;
-      // the anvil takes the kinetic energy the particle arrived with; what this step's force added
-      // was not paid for by any motion
-      if (p_.v[2][i] < 0) lost += vz_arrival * vz_arrival, p_.v[2][i] = 0;
-    }
-  }
-  anvil_loss_ += 0.5 * p_.mass * comm_.sum(lost);
-  record_face_rate();
-  times_.integrate += since(t0);
-  return ms;
-}
-
-// Central difference (leapfrog): p.v holds the velocity of the half step. Kick with the forces of
-// the current state, then evaluate (32), (36), (37) with that new velocity on the mid-step
-// geometry and advance density, energy and stress with them, then drift. The stress-velocity
-// pair is then integrated like a symplectic oscillator: stable up to CFL ~ 0.5 for the bulk
-// wave, at the price of a second pass over the neighbours.
-material::StepStats Simulation::leapfrog_step() {
-  auto t0 = Clock::now();
-  exchange(force_fields());
-  sph::compute_forces(p_, nl_, material_->deviatoric(), scene_.gradient_correction, rates_);
-  times_.sph += since(t0);
-
-  t0 = Clock::now();
-  // v_{n+1/2} = v_{n-1/2} + a_n (dt_{n-1} + dt_n)/2; the first step starts from v_0 (half kick)
-  const double dt = dt_, kick = steps_ == 0 ? 0.5 * dt : 0.5 * (dt_prev_ + dt), zw = z_wall_;
-  double lost = 0;
-#pragma omp parallel for schedule(static) reduction(+ : lost)
-  for (std::size_t i = p_.first; i < p_.last; ++i) {
-    const double vz_arrival = p_.v[2][i];
-    for (int d = 0; d < 3; ++d) p_.v[d][i] += rates_.dv[d][i] * kick;
-    // the anvil as a kinematic constraint on the step's velocity: a particle that would cross it
-    // lands on it, and the kinematic pass sees the motion that really happens
-    const double z_next = p_.x[2][i] + p_.v[2][i] * dt;
-    if (z_next < zw) {
-      const double v_new = std::min(0.0, (zw - p_.x[2][i]) / dt);
-      lost += std::max(0.0, vz_arrival * vz_arrival - v_new * v_new);  // as in euler_step
-      p_.v[2][i] = v_new;
-    }
-  }
-  anvil_loss_ += 0.5 * p_.mass * comm_.sum(lost);
-  times_.integrate += since(t0);
-
-  t0 = Clock::now();
-  exchange({&p_.v[0], &p_.v[1], &p_.v[2]});  // the halo's half-step velocities
-  sph::compute_kinematics(p_, nl_, scene_.gradient_correction, 0.5 * dt, rates_);
-  times_.sph += since(t0);
-
-  t0 = Clock::now();
-  const material::StepStats ms = material_->update(p_, rates_.L, dt);
-  times_.material += since(t0);
-
-  t0 = Clock::now();
-  account_stored_work(dt);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = p_.first; i < p_.last; ++i) {
-    for (int d = 0; d < 3; ++d) p_.x[d][i] += p_.v[d][i] * dt;
-    p_.rho[i] += rates_.drho[i] * dt;                  // (32)
-    p_.E[i] += (rates_.dE[i] + p_.wdot_work[i]) * dt;  // (36)
-    if (p_.x[2][i] < zw) p_.x[2][i] = zw;              // round-off only: the kick put it on the anvil
-  }
-  record_face_rate();
-  times_.integrate += since(t0);
-  return ms;
+  std::optional<Failure> f = agree(check_state());
+  if (!f) record_peaks();
+  return f;
 }
 
 void Simulation::record_face_rate() {
-  const double zw = z_wall_;
+  const double zw = anvil_.z_wall;
   double face_rate = 0;
 #pragma omp parallel for schedule(static) reduction(max : face_rate)
   for (std::size_t i = p_.first; i < p_.last; ++i) {
@@ -309,7 +250,12 @@ void Simulation::record_face_rate() {
       face_rate = std::max(face_rate, 0.5 * (rates_.L[0][i] + rates_.L[4][i]));
     }
   }
-  peak_face_rate_ = std::max(peak_face_rate_, comm_.max(face_rate));
+  stats_.peak_face_strain_rate = std::max(stats_.peak_face_strain_rate, comm_.max(face_rate));
+}
+
+void Simulation::record_peaks() {
+  if (clock_.steps % RunStats::kPeakSampleSteps == 0)
+    stats_.peak_temperature = std::max(stats_.peak_temperature, max_temperature());
 }
 
 }  // namespace annsph::run

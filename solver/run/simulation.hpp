@@ -1,5 +1,7 @@
 #pragma once
-// One Taylor shot: state, the step, diagnostics. No I/O here (io/ writes what this exposes).
+// One Taylor shot: the particles, the models, and the step. No I/O here (io/ writes what this
+// exposes); the time integrators are in integrators/, the run's clock, accounts and statistics in
+// run_state.hpp.
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,12 +14,11 @@
 #include "../sph/neighbour_list.hpp"
 #include "../sph/particles.hpp"
 #include "../sph/rod_geometry.hpp"
+#include "integrators/integrator.hpp"
+#include "phase_times.hpp"
+#include "run_state.hpp"
 
 namespace annsph::run {
-
-struct PhaseTimes {  // wall seconds
-  double neighbours = 0, eos = 0, sph = 0, material = 0, integrate = 0, output = 0;
-};
 
 struct Failure {  // why the run stopped early
   long step;
@@ -25,8 +26,8 @@ struct Failure {  // why the run stopped early
   std::string quantity, detail;
 };
 
-// Energy budget of the rod (J). Nothing leaves it but the kinetic energy the anvil constraint
-// removes from particles that reach it; total() - initial total is the integration error.
+// Energy budget of the rod (J): the accounts (run_state.hpp) and the current energies;
+// total() - initial total is the integration error.
 struct EnergyBudget {
   double kinetic = 0, internal = 0, elastic = 0;  // elastic: deviatoric, sum m S:(u - w) / (2 rho)
   double stored = 0;      // plastic work not turned into heat (Material::heat_fraction)
@@ -57,53 +58,51 @@ class Simulation {
   const sph::Particles& particles() const { return p_; }
   material::Material& material() { return *material_; }
   const sph::RodGauge& gauge() const { return gauge_; }
-  void set_gauge(const sph::RodGauge& g) { gauge_ = g; }
 
-  // Advances one step; returns a Failure if the new state is bad (the caller keeps the last checkpoint).
+  // collective: advances one step; returns a Failure if the new state is bad (the caller keeps the
+  // last checkpoint)
   std::optional<Failure> step();
-  double time() const { return t_; }
-  long steps() const { return steps_; }
-  double last_dt() const { return dt_; }
-  void set_time(double t, long steps) { t_ = t, steps_ = steps; }
-  // the leapfrog kick spans the previous and the current step: a restart needs the previous one
-  void set_last_dt(double dt) { dt_prev_ = dt_ = dt; }
-  double initial_kinetic() const { return ke0_; }
-  void set_initial_kinetic(double k) { ke0_ = k; }
-  Diagnostics diagnostics() const;   // all particles: after sync_state()
+  double time() const { return clock_.time; }
+  long steps() const { return clock_.steps; }
+  double last_dt() const { return clock_.last_dt; }
+  double initial_kinetic() const { return energy_.initial_kinetic; }
+  double initial_energy() const { return energy_.initial_total; }
+  const RunStats& stats() const { return stats_; }
+  long eos_out_of_range() const { return stats_.eos_out_of_range; }
+  long plastic_substeps() const { return stats_.plastic_substeps; }
+  long neighbour_builds() const { return stats_.neighbour_builds; }
+  double peak_face_strain_rate() const { return stats_.peak_face_strain_rate; }
+  Diagnostics diagnostics() const;     // all particles: after sync_state()
   EnergyBudget energy_budget() const;  // collective
   double max_temperature() const;      // collective
-  double initial_energy() const { return e0_; }
-  // restart: the accumulated terms of the budget
-  void set_energy_accounts(double e0, double stored, double anvil) { e0_ = e0, stored_ = stored, anvil_loss_ = anvil; }
-  double kinetic_energy() const;  // J, collective
+  double kinetic_energy() const;       // J, collective
   const PhaseTimes& phase_times() const { return times_; }
-  long eos_out_of_range() const { return eos_outside_; }
-  long plastic_substeps() const { return substeps_; }
-  long neighbour_builds() const { return nl_.builds(); }
-  double peak_face_strain_rate() const { return peak_face_rate_; }
   bool rod_at_rest() const;     // collective
   bool rod_left_anvil() const;  // collective
-  void refresh();  // collective: EOS and neighbours after a restart (list rebuilt at its stored build positions)
   const sph::NeighbourList& neighbours() const { return nl_; }
-  // per-particle gradient correction the next force pass uses (checkpointed)
-  sph::Tensor& gradient_correction() { return rates_.A; }
-  sph::Vec3Field& restart_build_positions() { return restart_x_build_; }
+
+  // collective: the whole run state, on every rank (gathers the particles first: sync_state)
+  RunState run_state();
+  // collective: continues from a run state, once the particle fields and the material's internal
+  // variables are restored (io/checkpoint.hpp); the list is rebuilt at its stored build positions
+  void restore(RunState s);
 
  private:
   std::optional<Failure> check_state() const;
+  std::optional<Failure> check_eos_box() const;
   std::optional<Failure> agree(std::optional<Failure> local) const;  // the first failure over all ranks
   std::vector<sph::Field*> force_fields();
-  void exchange(std::vector<sph::Field*> fields);
+  StepContext step_context();
+  void exchange(const std::vector<sph::Field*>& fields);
   void build_neighbours(sph::Vec3Field& x);
   void update_neighbours();
   void balance();
   void hand_over(const std::vector<parallel::Range>& ranges);
-  bool synced_ = false;  // every rank holds the whole current state (sync_state)
-  double busy_ = 0;  // this rank's seconds of work (MPI time excluded) since the last balance
-  long balanced_at_ = 0;
-  material::StepStats euler_step();
-  material::StepStats leapfrog_step();
+  void account_stored_work(double dt);
   void record_face_rate();
+  void record_peaks();
+  double stable_dt() const;
+
   scene::Scene scene_;
   parallel::Comm comm_;
   std::vector<parallel::Range> ranges_;
@@ -111,17 +110,18 @@ class Simulation {
   sph::Particles p_;
   sph::Rates rates_;
   sph::NeighbourList nl_;
-  sph::Vec3Field restart_x_build_;
   std::unique_ptr<material::Material> material_;
   std::unique_ptr<material::SolverEos> eos_;
-  eos::RangePolicy policy_;
+  std::unique_ptr<Integrator> integrator_;
+  Anvil anvil_;
   sph::RodGauge gauge_;
-  double t_ = 0, dt_ = 0, dt_prev_ = 0, ke0_ = 0, peak_face_rate_ = 0;
-  long steps_ = 0, eos_outside_ = 0, substeps_ = 0;
-  double z_wall_ = 0;
-  double e0_ = 0, stored_ = 0, anvil_loss_ = 0;  // J
-  void account_stored_work(double dt);
+  RunClock clock_;
+  EnergyAccounts energy_;
+  RunStats stats_;
   PhaseTimes times_;
+  bool synced_ = false;  // every rank holds the whole current state (sync_state)
+  double busy_ = 0;      // this rank's seconds of work (MPI time excluded) since the last balance
+  long balanced_at_ = 0;
 };
 
 }  // namespace annsph::run

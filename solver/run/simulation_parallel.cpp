@@ -16,7 +16,7 @@ std::vector<sph::Field*> Simulation::force_fields() {
   return f;
 }
 
-void Simulation::exchange(std::vector<sph::Field*> fields) {
+void Simulation::exchange(const std::vector<sph::Field*>& fields) {
   if (!comm_.serial()) halo_.exchange(comm_, fields);
 }
 
@@ -29,6 +29,7 @@ void Simulation::build_neighbours(sph::Vec3Field& x) {
     halo_.exchange(comm_, std::vector<sph::Field*>{&x[0], &x[1], &x[2]});
   }
   nl_.build_at(p_, x);
+  ++stats_.neighbour_builds;
 }
 
 void Simulation::update_neighbours() {
@@ -39,7 +40,7 @@ void Simulation::update_neighbours() {
   double c[3];
   sph::NeighbourList::mean_displacement(s, p_.n, c);
   if (!comm_.any(nl_.moved(p_, c))) return;
-  if (!comm_.serial() && steps_ - balanced_at_ >= 50) balance();
+  if (!comm_.serial() && clock_.steps - balanced_at_ >= 50) balance();
   build_neighbours(p_.x);
 }
 
@@ -52,7 +53,7 @@ void Simulation::update_neighbours() {
 void Simulation::balance() {
   const std::vector<double> busy = comm_.allgather(busy_);
   busy_ = 0;
-  balanced_at_ = steps_;
+  balanced_at_ = clock_.steps;
   double mean = 0, most = 0;
   for (double b : busy) mean += b / static_cast<double>(busy.size()), most = std::max(most, b);
   if (!(mean > 0) || most < 1.05 * mean) return;
@@ -101,7 +102,7 @@ std::optional<Failure> Simulation::agree(std::optional<Failure> local) const {
   Failure f = local && local->particle == first ? *local : Failure{};
   comm_.bcast(f.quantity, owner);
   comm_.bcast(f.detail, owner);
-  f.step = steps_;
+  f.step = clock_.steps;
   f.particle = first;
   return f;
 }

@@ -77,7 +77,9 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   }
   if (auto t = r.optional_child("time")) {
     t->reject_unknown({"integrator", "cfl", "end_time_s", "stop_kinetic_fraction", "max_steps", "max_energy_error"});
-    s.integrator = t->one_of("integrator", {"euler", "symplectic", "leapfrog"}, s.integrator);
+    const std::string integrator = t->one_of("integrator", {"euler", "symplectic", "leapfrog"}, "euler");
+    for (int k = 0; k < static_cast<int>(run::kIntegratorNames.size()); ++k)
+      if (integrator == run::kIntegratorNames[k]) s.integrator = static_cast<run::IntegratorKind>(k);
     s.cfl = t->in_range("cfl", 1e-4, 1.0, s.cfl);
     s.end_time = t->positive("end_time_s", s.end_time);
     s.stop_kinetic_fraction = t->in_range("stop_kinetic_fraction", 0.0, 1.0, s.stop_kinetic_fraction);

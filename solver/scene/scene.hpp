@@ -7,6 +7,7 @@
 
 #include "../material/dislocation/dislocation_model.hpp"
 #include "../material/j2.hpp"
+#include "../run/integrators/integrator_kind.hpp"
 #include "../sph/rates.hpp"
 
 namespace annsph::scene {
@@ -24,7 +25,7 @@ struct Scene {
   std::string eos_file;                     // for ann (resolved relative to the scene file)
   std::string eos_policy = "warn";          // error | warn | clamp, outside the EOS training box
   double linear_rho0 = 8930, linear_K0 = 140e9, linear_cv = 385;
-  std::string integrator = "euler";         // euler (the article's) | symplectic | leapfrog (run/simulation.cpp)
+  run::IntegratorKind integrator = run::IntegratorKind::euler;  // the article's (run/integrators/)
   double cfl = 0.01;                        // dt = cfl min h / c (MODEL.md 38)
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)

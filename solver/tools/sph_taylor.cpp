@@ -10,8 +10,8 @@
 
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
-#include "../io/checkpoint.hpp"
-#include "../run/shot_runner.hpp"
+#include "../shot/restart.hpp"
+#include "../shot/shot_runner.hpp"
 #include "../scene/scene.hpp"
 
 using namespace annsph;
@@ -56,13 +56,13 @@ int run_cli(int argc, char** argv) {
     const bool root = comm.rank() == 0;
     if (root)
       std::printf("sph-taylor: %zu particles, material %s, EOS %s, %s integrator, CFL %.3g, %d rank(s) x %d thread(s)\n",
-                  sim.particles().n, s.material.c_str(), s.eos.c_str(), s.integrator.c_str(), s.cfl, comm.size(),
+                  sim.particles().n, s.material.c_str(), s.eos.c_str(), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
                   omp_get_max_threads());
     if (restart) {
-      io::read_checkpoint((std::filesystem::path(out) / "checkpoint.h5").string(), sim);
+      shot::resume_from_checkpoint((std::filesystem::path(out) / "checkpoint.h5").string(), sim);
       if (root) std::printf("sph-taylor: resumed at t = %.3f us, step %ld\n", sim.time() * 1e6, sim.steps());
     }
-    const run::ShotOutcome o = run::run_shot(sim, out, restart);
+    const shot::ShotOutcome o = shot::run_shot(sim, out, restart);
     if (!o.ok) return 3;
     if (root) std::printf("sph-taylor: %s at t = %.2f us after %ld steps: L = %.3f mm, D = %.3f mm (%.1f s wall)\n",
                 o.end_reason.c_str(), sim.time() * 1e6, sim.steps(), o.summary["final_length_mm"].get<double>(),

@@ -6,10 +6,10 @@
 #include <fstream>
 
 #include "annsph/common/error.hpp"
-#include "io/checkpoint.hpp"
+#include "shot/restart.hpp"
 #include "material/dislocation/dislocation_model.hpp"
 #include "material/tensor3.hpp"
-#include "run/shot_runner.hpp"
+#include "shot/shot_runner.hpp"
 #include "run/simulation.hpp"
 #include "run_command.hpp"
 #include "scene/scene.hpp"
@@ -115,7 +115,7 @@ TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
   j["time"]["end_time_s"] = 60e-6;
   run::Simulation sim(make(j));
   const auto dir = test::temp_dir("elastic_shot");
-  const auto out = run::run_shot(sim, dir.string(), false, true);
+  const auto out = shot::run_shot(sim, dir.string(), false, true);
   ASSERT_TRUE(out.ok);
   EXPECT_EQ(out.end_reason, "rod left the anvil");
   EXPECT_NEAR(out.summary["final_length_mm"].get<double>(), 10.0, 0.02);
@@ -158,7 +158,7 @@ TEST(Simulation, BlowUpStopsNamingStepParticleAndQuantityAndKeepsTheCheckpoint) 
   {
     run::Simulation sim(make(j));
     for (int s = 0; s < 30; ++s) ASSERT_FALSE(sim.step().has_value());
-    io::write_checkpoint((dir / "checkpoint.h5").string(), sim);
+    shot::save_checkpoint((dir / "checkpoint.h5").string(), sim);
     sim.particles().E[17] = std::nan("");
     const auto f = sim.step();
     ASSERT_TRUE(f.has_value());
@@ -168,7 +168,7 @@ TEST(Simulation, BlowUpStopsNamingStepParticleAndQuantityAndKeepsTheCheckpoint) 
   }
   // the checkpoint from before is intact and a restart continues from it
   run::Simulation again(make(j));
-  io::read_checkpoint((dir / "checkpoint.h5").string(), again);
+  shot::resume_from_checkpoint((dir / "checkpoint.h5").string(), again);
   EXPECT_EQ(again.steps(), 30);
   EXPECT_FALSE(again.step().has_value());
 }
@@ -182,15 +182,22 @@ TEST(Simulation, RestartContinuesToTheSameState) {
     const auto dir = test::temp_dir("restart");
     run::Simulation a(make(j));
     for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
-    io::write_checkpoint((dir / "c.h5").string(), a);
+    shot::save_checkpoint((dir / "c.h5").string(), a);
     for (int s = 0; s < 40; ++s) ASSERT_FALSE(a.step().has_value());
     run::Simulation b(make(j));
-    io::read_checkpoint((dir / "c.h5").string(), b);
+    shot::resume_from_checkpoint((dir / "c.h5").string(), b);
     for (int s = 0; s < 40; ++s) ASSERT_FALSE(b.step().has_value());
     for (std::size_t i = 0; i < a.particles().n; i += 17) {
       EXPECT_EQ(a.particles().x[2][i], b.particles().x[2][i]);
       EXPECT_EQ(a.particles().S[8][i], b.particles().S[8][i]);
     }
+    // the run's statistics continue too (the checkpoint holds the whole run state)
+    EXPECT_GT(a.plastic_substeps(), 0);
+    EXPECT_EQ(a.plastic_substeps(), b.plastic_substeps());
+    EXPECT_EQ(a.neighbour_builds(), b.neighbour_builds());
+    EXPECT_EQ(a.peak_face_strain_rate(), b.peak_face_strain_rate());
+    EXPECT_EQ(a.stats().peak_temperature, b.stats().peak_temperature);
+    EXPECT_EQ(a.energy_budget().anvil_loss, b.energy_budget().anvil_loss);
   }
 }
 

@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "io/checkpoint.hpp"
-#include "run/shot_runner.hpp"
+#include "shot/restart.hpp"
+#include "shot/shot_runner.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -116,11 +116,11 @@ TEST(Decomposition, RestartOnRanksContinuesTheOneRankRun) {
   {
     run::Simulation a(make(j), world());
     for (int s = 0; s < 50; ++s) EXPECT_FALSE(a.step().has_value());
-    io::write_checkpoint((dir / "c.h5").string(), a);
+    shot::save_checkpoint((dir / "c.h5").string(), a);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   run::Simulation b(make(j), world());
-  io::read_checkpoint((dir / "c.h5").string(), b);
+  shot::resume_from_checkpoint((dir / "c.h5").string(), b);
   for (int s = 0; s < 100; ++s) EXPECT_FALSE(one.step().has_value());
   for (int s = 0; s < 50; ++s) EXPECT_FALSE(b.step().has_value());
   EXPECT_EQ(b.steps(), one.steps());

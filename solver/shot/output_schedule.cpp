@@ -1,0 +1,86 @@
+#include "output_schedule.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "../io/snapshot_xyz.hpp"
+#include "restart.hpp"
+
+namespace annsph::shot {
+namespace fs = std::filesystem;
+namespace {
+const std::string& with_snapshot_folder(const std::string& dir) {
+  fs::create_directories(fs::path(dir) / "snapshots");
+  return dir;
+}
+}  // namespace
+
+OutputSchedule::OutputSchedule(run::Simulation& sim, const std::string& dir, bool resumed, bool quiet,
+                               const WallClock& wall)
+    : sim_(sim),
+      dir_(dir),
+      checkpoint_((fs::path(dir) / "checkpoint.h5").string()),
+      writer_(sim.comm().rank() == 0),
+      resumed_(resumed),
+      quiet_(quiet),
+      wall_(wall),
+      ts_(with_snapshot_folder(dir), writer_, resumed, sim.time()) {
+  const auto& sc = sim.scene();
+  next_snapshot_ = sc.snapshot_every > 0 ? sim.time() + sc.snapshot_every : 1e300;
+  next_checkpoint_ = sc.checkpoint_every > 0 ? sim.time() + sc.checkpoint_every : 1e300;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots")) (void)e, ++snapshot_index_;
+}
+
+void OutputSchedule::start() {
+  if (!resumed_) ts_.row(sim_);
+}
+
+void OutputSchedule::snapshot(const std::string& name) {
+  sim_.sync_state();
+  if (writer_)
+    io::write_snapshot_xyz((fs::path(dir_) / "snapshots" / name).string(), sim_.particles(), sim_.time(),
+                           sim_.scene().snapshot_fields);
+}
+
+void OutputSchedule::after_step() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& sc = sim_.scene();
+  if (sim_.steps() % sc.timeseries_every == 0) ts_.row(sim_);
+  if (sim_.time() >= next_snapshot_) {
+    char name[64];
+    std::snprintf(name, sizeof name, "snap_%05d.xyz", snapshot_index_++);
+    snapshot(name);
+    next_snapshot_ += sc.snapshot_every;
+  }
+  if (sim_.time() >= next_checkpoint_) {
+    save_checkpoint(checkpoint_, sim_);
+    next_checkpoint_ += sc.checkpoint_every;
+  }
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // rank 0's clock decides, so that every rank joins the gather
+  if (!quiet_ && sim_.comm().bcast(wall_.seconds() >= next_progress_, 0)) progress();
+}
+
+void OutputSchedule::progress() {
+  next_progress_ = wall_.seconds() + sim_.scene().progress_every_s;
+  sim_.sync_state();
+  const double ke = sim_.diagnostics().kinetic;
+  const double frac = sim_.time() / sim_.scene().end_time, wall = wall_.seconds();
+  if (writer_)
+    std::printf("sph-taylor: t = %7.2f us  step %8ld  dt %.3g s  KE %.3g of initial  L = %.3f mm  D = %.3f mm  "
+                "wall %.0f s  (end time in <= %.0f s)\n",
+                sim_.time() * 1e6, sim_.steps(), sim_.last_dt(), ke / sim_.initial_kinetic(),
+                sim_.gauge().length(sim_.particles()) * 1e3, sim_.gauge().face_diameter(sim_.particles()) * 1e3, wall,
+                frac > 0 ? wall * (1 - frac) / frac : 0.0);
+  std::fflush(stdout);
+}
+
+void OutputSchedule::finish() {
+  ts_.row(sim_);
+  ts_.close();
+  snapshot("final.xyz");
+  save_checkpoint(checkpoint_, sim_);  // also gathers the state for what follows
+}
+
+}  // namespace annsph::shot

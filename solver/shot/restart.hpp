@@ -1,0 +1,15 @@
+#pragma once
+// A running simulation to a checkpoint file and back (io/checkpoint.hpp): a restart continues the
+// same trajectory bit for bit, on any number of ranks.
+#include <string>
+
+#include "../run/simulation.hpp"
+
+namespace annsph::shot {
+
+// Collective: every rank calls it, rank 0 writes.
+void save_checkpoint(const std::string& path, run::Simulation& sim);
+// Collective: every rank reads. The simulation must be built from the same scene.
+void resume_from_checkpoint(const std::string& path, run::Simulation& sim);
+
+}  // namespace annsph::shot

@@ -1,0 +1,48 @@
+#include "timeseries.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "annsph/common/atomic_file.hpp"
+
+namespace annsph::shot {
+namespace fs = std::filesystem;
+namespace {
+void drop_rows_after(const std::string& path, double t) {
+  std::ifstream in(path);
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    const bool header = !line.empty() && !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-');
+    if (header || std::strtod(line.c_str(), nullptr) <= t) kept += line + "\n";
+  }
+  write_text_atomically(path, [&](std::ostream& o) { o << kept; });
+}
+}  // namespace
+
+Timeseries::Timeseries(const std::string& dir, bool writer, bool resumed, double resumed_at) : writer_(writer) {
+  if (!writer_) return;
+  const std::string path = (fs::path(dir) / "timeseries.csv").string();
+  if (resumed && fs::exists(path)) drop_rows_after(path, resumed_at);
+  out_.open(path, resumed ? std::ios::app : std::ios::trunc);
+  if (!resumed)
+    out_ << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
+}
+
+void Timeseries::row(run::Simulation& sim) {
+  sim.sync_state();
+  if (!writer_) return;
+  const run::Diagnostics d = sim.diagnostics();
+  char b[256];
+  std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
+                sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles()), d.max_von_mises,
+                d.max_temperature);
+  out_ << b << std::flush;  // a killed run keeps its history up to the last row
+}
+
+void Timeseries::close() {
+  if (writer_) out_.close();
+}
+
+}  // namespace annsph::shot

@@ -1,0 +1,23 @@
+#pragma once
+// DIR/timeseries.csv: one row of the rod's state (SI, units in the header) per call.
+#include <fstream>
+#include <string>
+
+#include "../run/simulation.hpp"
+
+namespace annsph::shot {
+
+class Timeseries {
+ public:
+  // Rank 0 (writer) writes. A resumed run drops the rows an interrupted run wrote after the
+  // checkpoint (they would appear twice) and appends.
+  Timeseries(const std::string& dir, bool writer, bool resumed, double resumed_at);
+  void row(run::Simulation& sim);  // collective
+  void close();
+
+ private:
+  bool writer_;
+  std::ofstream out_;
+};
+
+}  // namespace annsph::shot
