@@ -4,9 +4,10 @@
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   sph/particles.cpp sph/kernel_normalisation.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
-  material/material.cpp material/elastic.cpp material/j2.cpp
+  material/material.cpp material/elastic.cpp material/j2.cpp material/j2_config.cpp material/material_config.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
-  material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp
+  material/dislocation/dislocation_material.cpp material/dislocation/dislocation_config.cpp
+  material/eos/solver_eos.cpp material/eos/eos_config.cpp
   parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
   scene/scene.cpp run/simulation.cpp
   run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   auto head = [&](std::size_t n) {
     char h[256];
     std::snprintf(h, sizeof h, "sph-bench: %s, %zu particles, %s, %s, %d steps after %d warm-up steps\n",
-                  std::filesystem::path(scene_path).filename().c_str(), n, sc.material.c_str(), std::string(run::name(sc.integrator)).c_str(),
+                  std::filesystem::path(scene_path).filename().c_str(), n, material::name(sc.material.model), std::string(run::name(sc.integrator)).c_str(),
                   steps, warmup);
     return std::string(h);
   };

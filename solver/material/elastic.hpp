@@ -4,9 +4,14 @@
 
 namespace annsph::material {
 
+struct ElasticParams {
+  double poisson = 0.34;  // G from K (MODEL.md 8)
+  double fixed_G = 0;     // Pa; > 0: this shear modulus instead
+};
+
 class Elastic : public Material {
  public:
-  explicit Elastic(double poisson, double fixed_G = 0) : poisson_(poisson), fixed_G_(fixed_G) {}
+  explicit Elastic(ElasticParams prm) : poisson_(prm.poisson), fixed_G_(prm.fixed_G) {}
   std::string name() const override { return "elastic"; }
   void initialise(sph::Particles&, std::uint64_t) override {}
   StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) override;

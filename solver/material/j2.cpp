@@ -7,7 +7,7 @@
 namespace annsph::material {
 
 double j2_radial_return(const J2Params& prm, const double* e, double* w, double& ep, double* S) {
-  const double G = prm.shear_modulus;
+  const double G = prm.shear_modulus();
   for (int k = 0; k < 9; ++k) S[k] = 2 * G * (e[k] - w[k]);
   const double seq = von_mises(S);
   const double Y = prm.yield + prm.hardening * ep;

@@ -6,10 +6,12 @@
 namespace annsph::material {
 
 struct J2Params {
-  double shear_modulus = 43.3e9;   // Pa
+  double youngs_modulus = 117e9;   // Pa
+  double poisson = 0.35;
   double yield = 0.4e9;            // Pa
   double hardening = 0.1e9;        // Pa, d(yield)/d(equivalent plastic strain)
   double heating_fraction = 0.9;   // of plastic work that heats
+  double shear_modulus() const { return youngs_modulus / (2 * (1 + poisson)); }  // Pa
 };
 
 // One radial return on the deviatoric strain e = dev(u) with plastic strain w (both updated in

@@ -5,9 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "../material/dislocation/dislocation_material.hpp"
-#include "../material/elastic.hpp"
-#include "../material/j2.hpp"
+#include "../material/eos/eos_config.hpp"
+#include "../material/material_config.hpp"
 #include "../material/tensor3.hpp"
 #include "../sph/kernel_normalisation.hpp"
 #include "../sph/rates.hpp"
@@ -17,35 +16,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::unique_ptr<material::SolverEos> make_eos(const scene::Scene& s) {
-  if (s.eos == "ann") {
-    const eos::RangePolicy policy = eos::parse_range_policy(s.eos_policy);
-    // the kernel never throws inside a parallel loop: out-of-range states are counted and the
-    // "error" policy acts on the count after the call
-    auto e = eos::AnnEos::load(s.eos_file, policy == eos::RangePolicy::Clamp ? eos::RangePolicy::Clamp
-                                                                              : eos::RangePolicy::Warn);
-    return std::make_unique<material::AnnSolverEos>(std::move(e));
-  }
-  return std::make_unique<material::LinearEos>(s.linear_rho0, s.linear_K0, s.linear_cv, s.T0);
-}
-
-std::unique_ptr<material::Material> make_material(const scene::Scene& s) {
-  if (s.material == "dislocation") return std::make_unique<material::DislocationMaterial>(s.dislocation);
-  if (s.material == "j2") return std::make_unique<material::J2>(s.j2);
-  return std::make_unique<material::Elastic>(s.poisson);
-}
 }  // namespace
 
 Simulation::Simulation(scene::Scene s, parallel::Comm comm)
     : scene_(std::move(s)), comm_(comm), nl_(scene_.skin_fraction * scene_.spacing) {
-  eos_ = make_eos(scene_);
-  material_ = make_material(scene_);
+  eos_ = material::make_solver_eos(scene_.eos, scene_.T0);
+  material_ = material::make_material(scene_.material);
   integrator_ = make_integrator(scene_.integrator);
   sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);  // every rank places all, identically
   ranges_ = parallel::block_partition(p_.n, comm_.size());
   p_.first = ranges_[comm_.rank()].first;
   p_.last = ranges_[comm_.rank()].last;
-  p_.kernel_scale = scene_.kernel_normalisation ? 1.0 / sph::bcc_gradient_normalisation() : 1.0;
+  p_.kernel_scale =
+      scene_.kernel_normalisation == sph::KernelNormalisation::lattice ? 1.0 / sph::bcc_gradient_normalisation() : 1.0;
   const material::InitialState init = eos_->zero_pressure_state(scene_.T0);  // P = 0 at T0
   p_.mass = init.rho * std::pow(scene_.spacing, 3) / 2;
   std::fill(p_.rho.begin(), p_.rho.end(), init.rho);
@@ -175,14 +158,11 @@ std::optional<Failure> Simulation::check_state() const {
 }
 
 std::optional<Failure> Simulation::check_eos_box() const {
-  const auto& box = dynamic_cast<material::AnnSolverEos&>(*eos_).eos();
-  for (std::size_t i = p_.first; i < p_.last; ++i)
-    if (!box.inside(p_.rho[i], p_.E[i])) {
-      std::ostringstream s;
-      s << "EOS queried outside its training box: rho = " << p_.rho[i] << " kg/m^3, E = " << p_.E[i] << " J/kg";
-      return Failure{clock_.steps, i, "EOS state", s.str()};
-    }
-  return std::nullopt;
+  const std::optional<std::size_t> i = eos_->first_outside(p_);
+  if (!i) return std::nullopt;
+  std::ostringstream s;
+  s << "EOS queried outside its training box: rho = " << p_.rho[*i] << " kg/m^3, E = " << p_.E[*i] << " J/kg";
+  return Failure{clock_.steps, *i, "EOS state", s.str()};
 }
 
 double Simulation::stable_dt() const {
@@ -214,7 +194,7 @@ std::optional<Failure> Simulation::step() {
     outside = comm_.sum(eos_->evaluate(p_));
     stats_.eos_out_of_range += outside;
   }
-  if (outside && scene_.eos_policy == "error")
+  if (outside && eos_->outside_is_error())
     if (auto f = agree(check_eos_box())) return f;
   const double dt = stable_dt();
   StepContext c = step_context();

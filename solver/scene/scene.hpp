@@ -5,9 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "../material/dislocation/dislocation_model.hpp"
-#include "../material/j2.hpp"
+#include "../material/eos/eos_config.hpp"
+#include "../material/material_config.hpp"
 #include "../run/integrators/integrator_kind.hpp"
+#include "../sph/kernel_normalisation.hpp"
 #include "../sph/rates.hpp"
 
 namespace annsph::scene {
@@ -17,21 +18,15 @@ struct Scene {
   double spacing = 4e-4;                    // m, BCC lattice period = smoothing length (MODEL.md 6)
   double impact_velocity = 92.6;            // m/s, towards the anvil (-z)
   double T0 = 300;                          // K
-  std::string material = "dislocation";     // dislocation | j2 | elastic
-  double poisson = 0.34;                    // for G from K (MODEL.md 8): dislocation and elastic
-  material::DislocationParams dislocation;
-  material::J2Params j2;
-  std::string eos = "ann";                  // ann | linear
-  std::string eos_file;                     // for ann (resolved relative to the scene file)
-  std::string eos_policy = "warn";          // error | warn | clamp, outside the EOS training box
-  double linear_rho0 = 8930, linear_K0 = 140e9, linear_cv = 385;
+  material::MaterialConfig material;       // /material (material/material_config.hpp)
+  material::EosConfig eos;                 // /eos (material/eos/eos_config.hpp)
   run::IntegratorKind integrator = run::IntegratorKind::euler;  // the article's (run/integrators/)
   double cfl = 0.01;                        // dt = cfl min h / c (MODEL.md 38)
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
   double skin_fraction = 0.2;               // neighbour-list skin, fraction of h
   sph::Correction gradient_correction = sph::Correction::none;  // "article"; sph/rates.hpp
-  bool kernel_normalisation = true;         // "lattice" (default) or "none" (the article's raw sums)
+  sph::KernelNormalisation kernel_normalisation = sph::KernelNormalisation::lattice;  // "none": the article's raw sums
   std::uint64_t orientation_seed = 1;
   long max_steps = 100000000;
   // stop when the energy budget (run/simulation.hpp) is off by more than this x initial KE: an

@@ -6,6 +6,8 @@
 // makes linear fields exact inside the body. Scene key "kernel_normalisation": "lattice" | "none".
 namespace annsph::sph {
 
+enum class KernelNormalisation { lattice, none };
+
 // -(1/3) sum_b (h^3/2) |x_ab|^2 f(|x_ab|, h) over the BCC lattice of period h (dimensionless).
 double bcc_gradient_normalisation();
 

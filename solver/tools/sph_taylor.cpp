@@ -44,9 +44,10 @@ int run_cli(int argc, char** argv) {
   try {
     auto j = JsonReader::parse_file(scene_path);
     if (!eos_file.empty()) {
-      if (!j.contains("eos") || !j["eos"].is_object()) j["eos"] = nlohmann::json::object();
-      j["eos"]["type"] = "ann";
-      j["eos"]["file"] = std::filesystem::absolute(eos_file).string();
+      // an ANN EOS replaces the scene's, keeping its out-of-range policy
+      nlohmann::json e = {{"type", "ann"}, {"file", std::filesystem::absolute(eos_file).string()}};
+      if (j.contains("eos") && j["eos"].is_object() && j["eos"].contains("policy")) e["policy"] = j["eos"]["policy"];
+      j["eos"] = e;
     }
     const scene::Scene s =
         scene::scene_from_json(j, scene_path, std::filesystem::absolute(scene_path).parent_path().string());
@@ -56,7 +57,7 @@ int run_cli(int argc, char** argv) {
     const bool root = comm.rank() == 0;
     if (root)
       std::printf("sph-taylor: %zu particles, material %s, EOS %s, %s integrator, CFL %.3g, %d rank(s) x %d thread(s)\n",
-                  sim.particles().n, s.material.c_str(), s.eos.c_str(), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
+                  sim.particles().n, material::name(s.material.model), material::name(s.eos.kind), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
                   omp_get_max_threads());
     if (restart) {
       shot::resume_from_checkpoint((std::filesystem::path(out) / "checkpoint.h5").string(), sim);

@@ -47,10 +47,9 @@ TEST(Objectivity, RigidRotationRotatesStrainWithoutChangingIt) {
 
 TEST(J2, UniaxialStrainFollowsTheAnalyticElasticPlasticPath) {
   J2Params prm;
-  prm.shear_modulus = 43.3e9;
   prm.yield = 0.4e9;
   prm.hardening = 0.1e9;
-  const double G = prm.shear_modulus, Y = prm.yield, H = prm.hardening;
+  const double G = prm.shear_modulus(), Y = prm.yield, H = prm.hardening;
   double w[9] = {0}, ep = 0, S[9];
   const int n = 4000;
   const double eps_max = 0.05;

@@ -1,10 +1,13 @@
 #pragma once
-// The equation of state as the solver uses it (MODEL.md 4): batched over all particles.
-#include <memory>
+// The equation of state as the solver uses it (MODEL.md 4): batched over the particles a rank owns.
+// The EOS value types are in eos/ (annsph/eos/); eos_config.hpp reads the scene's /eos block.
+#include <cstddef>
+#include <optional>
 #include <string>
 
 #include "../../sph/particles.hpp"
 #include "annsph/eos/ann_eos.hpp"
+#include "annsph/eos/linear_eos.hpp"
 
 namespace annsph::material {
 
@@ -17,34 +20,41 @@ class SolverEos {
   virtual ~SolverEos() = default;
   virtual std::string name() const = 0;
   // Fills p.P, p.T, p.K, p.c from p.rho, p.E; returns the number of states outside the
-  // EOS's valid box (always 0 for analytic EOS).
+  // EOS's valid box (always 0 for an analytic EOS).
   virtual long evaluate(sph::Particles& p) = 0;
   virtual InitialState zero_pressure_state(double T0) const = 0;
+  // true when a state outside the valid box must stop the run (the scene's policy "error")
+  virtual bool outside_is_error() const { return false; }
+  // the first owned particle whose state is outside the valid box
+  virtual std::optional<std::size_t> first_outside(const sph::Particles&) const { return std::nullopt; }
 };
 
-// P = K0 (rho/rho0 - 1), K = rho dP/drho = K0 rho/rho0, T = T0 + E / cv: for verification.
-class LinearEos : public SolverEos {
+class LinearSolverEos : public SolverEos {
  public:
-  LinearEos(double rho0, double K0, double cv, double T0) : rho0_(rho0), K0_(K0), cv_(cv), T0_(T0) {}
+  explicit LinearSolverEos(eos::LinearEos e) : eos_(e) {}
   std::string name() const override { return "linear"; }
   long evaluate(sph::Particles& p) override;
-  InitialState zero_pressure_state(double) const override { return {rho0_, 0.0}; }
+  InitialState zero_pressure_state(double) const override { return {eos_.params().rho0, 0.0}; }
 
  private:
-  double rho0_, K0_, cv_, T0_;
+  eos::LinearEos eos_;
 };
 
-// The ANN EOS of a Cu.EOS.ANNp file, with the scene's out-of-range policy.
+// The ANN EOS of a Cu.EOS.ANNp file with the scene's out-of-range policy. The kernel never throws
+// inside a parallel loop: states outside are counted (evaluated clamped or as given) and the
+// "error" policy acts on the count after the call.
 class AnnSolverEos : public SolverEos {
  public:
-  explicit AnnSolverEos(eos::AnnEos e) : eos_(std::move(e)) {}
+  AnnSolverEos(eos::AnnEos e, eos::RangePolicy policy);
   std::string name() const override { return "ann"; }
   long evaluate(sph::Particles& p) override;
   InitialState zero_pressure_state(double T0) const override;
-  const eos::AnnEos& eos() const { return eos_; }
+  bool outside_is_error() const override { return policy_ == eos::RangePolicy::Error; }
+  std::optional<std::size_t> first_outside(const sph::Particles& p) const override;
 
  private:
   eos::AnnEos eos_;
+  eos::RangePolicy policy_;
 };
 
 }  // namespace annsph::material

@@ -1,0 +1,174 @@
+// Every scene key the README documents must change the run, or be refused with an error naming
+// it: a key that is read but never reaches a model (as /material/poisson once did not reach the
+// dislocation model) fails here. Each case runs a tiny rod for a few steps from the same base scene
+// and compares everything the shot writes (summary without timings, time series, snapshots, the
+// checkpoint's step), bit for bit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "annsph/common/error.hpp"
+#include "annsph/common/hdf5_io.hpp"
+#include "scene/scene.hpp"
+#include "shot/shot_runner.hpp"
+#include "test_nets.hpp"
+
+using namespace annsph;
+using nlohmann::json;
+
+namespace {
+namespace fs = std::filesystem;
+
+json base_scene() {
+  return {{"rod", {{"length_m", 0.003}, {"diameter_m", 0.002}}},
+          {"particles", {{"lattice", "bcc"}, {"spacing_m", 5e-4}}},
+          {"impact_velocity_m_s", 300},
+          {"initial_temperature_K", 300},
+          {"material", {{"model", "dislocation"}}},
+          {"eos", {{"type", "linear"}, {"rho0_kg_m3", 8930}, {"K0_Pa", 140e9}, {"cv_J_kgK", 385}}},
+          {"time", {{"integrator", "leapfrog"}, {"cfl", 0.3}, {"end_time_s", 1e-6}, {"max_steps", 24}}},
+          {"output", {{"timeseries_every_steps", 4}, {"snapshot_every_s", 2e-7}, {"checkpoint_every_s", 0},
+                      {"progress_every_s", 1e6}}}};
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// what the shot wrote, timings and the scene echo left out
+std::string outputs(const json& scene, const std::string& name) {
+  const fs::path dir = test::temp_dir("keys_" + name);
+  fs::remove_all(dir);
+  run::Simulation sim(scene::scene_from_json(scene, "scene.json", "."));
+  shot::run_shot(sim, dir.string(), false, true);
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (e.path().extension() == ".json") {
+      json j = json::parse(text(e.path()));
+      for (const char* k : {"wall_time_s", "time_per_phase_s", "ns_per_particle_step", "provenance",
+                            "rank0_time_in_mpi_s", "threads", "scene"})
+        j.erase(k);
+      files[rel] = j.dump();
+    } else if (e.path().extension() == ".h5") {
+      const auto f = h5::File::open_read(e.path().string());
+      files[rel] = std::to_string(f.attr_double("/", "step"));
+    } else {
+      files[rel] = text(e.path());
+    }
+  }
+  fs::remove_all(dir);
+  std::string all;
+  for (const auto& [k, v] : files) all += k + "\n" + v + "\n";
+  return all;
+}
+
+struct Case {
+  std::string pointer;  // JSON pointer of the key
+  json value;           // a value other than the default (or a refused one)
+  json context = json::object();  // changes to the base scene both runs share (pointer -> value)
+};
+
+json with(json j, const std::string& pointer, const json& v) {
+  j[json::json_pointer(pointer)] = v;
+  return j;
+}
+
+const json kJ2 = {{"model", "j2"}};
+const json kElastic = {{"model", "elastic"}};
+
+std::vector<Case> documented_keys() {
+  std::vector<Case> c = {
+      {"/rod/length_m", 0.0035},
+      {"/rod/diameter_m", 0.0025},
+      {"/particles/spacing_m", 4.5e-4},
+      {"/particles/lattice", "fcc"},
+      {"/impact_velocity_m_s", 250},
+      {"/initial_temperature_K", 400},
+      {"/material/model", "j2"},
+      {"/material/model", "elastic"},
+      {"/material/poisson", 0.3},
+      {"/material/poisson", 0.3, {{"/material", kElastic}}},
+      {"/material/poisson", 0.3, {{"/material", kJ2}}},
+      {"/material/j2/youngs_modulus_Pa", 100e9, {{"/material", kJ2}}},
+      {"/material/j2/poisson", 0.3, {{"/material", kJ2}}},
+      {"/material/j2/yield_Pa", 0.2e9, {{"/material", kJ2}}},
+      {"/material/j2/hardening_Pa", 0.3e9, {{"/material", kJ2}}},
+      {"/material/j2/heating_fraction", 0.5, {{"/material", kJ2}}},
+      {"/material/j2/yield_Pa", 0.2e9},  // a block of a model not chosen: refused
+      {"/material/dislocation/A_I", 5.0, {{"/material", kElastic}}},
+      {"/eos/type", "ann"},
+      {"/eos/policy", "clamp"},  // not a key of the linear EOS: refused
+      {"/eos/rho0_kg_m3", 8900},
+      {"/eos/K0_Pa", 130e9},
+      {"/eos/cv_J_kgK", 400},
+      {"/time/integrator", "euler"},
+      {"/time/integrator", "symplectic"},
+      {"/time/cfl", 0.2},
+      {"/time/end_time_s", 2e-7},
+      {"/time/stop_kinetic_fraction", 0.999},
+      {"/time/max_energy_error", 0.0},
+      {"/time/max_steps", 20},
+      {"/orientation_seed", 2},
+      {"/neighbour_skin_fraction", 0.3},
+      {"/velocity_gradient", "corrected"},
+      {"/velocity_gradient", "consistent"},
+      {"/kernel_normalisation", "none"},
+      {"/output/timeseries_every_steps", 5},
+      {"/output/snapshot_every_s", 3e-7},
+      {"/output/snapshot_fields", json::array({"density", "pressure"})},
+      {"/output/checkpoint_every_s", 1e-9, {{"/time/max_energy_error", 0.0}}},  // seen when a run stops
+  };
+  const std::vector<std::pair<std::string, json>> dislocation = {
+      {"B0_Pa_s", 0.9e-5},      {"B1_Pa_s_per_K", 5e-8},  {"Ys0_Pa", 60e6},          {"A_I", 5.0},
+      {"V_I_m_s", 4.0},         {"k_D_per_J", 1.5e17},    {"k_A", 10.0},             {"eta", 0.2},
+      {"rho_free_m2", 1e12},    {"rhoD0_m2", 1e12},       {"rhoI0_m2", 1e14},        {"rhoI0_per_system", false},
+      {"multiplication_force", "full"}, {"atom_mass_kg", 1e-25}, {"substep_fraction", 0.2}, {"max_substeps", 1}};
+  for (const auto& [k, v] : dislocation) c.push_back({"/material/dislocation/" + k, v});
+  return c;
+}
+}  // namespace
+
+TEST(SceneKeys, EveryDocumentedKeyChangesTheRunOrIsRefused) {
+  std::map<std::string, std::string> base_outputs;  // per context
+  int k = 0;
+  for (const Case& c : documented_keys()) {
+    SCOPED_TRACE(c.pointer + " = " + c.value.dump() + " with " + c.context.dump());
+    json base = base_scene();
+    for (const auto& [p, v] : c.context.items()) base = with(base, p, v);
+    const std::string ctx = c.context.dump();
+    if (!base_outputs.count(ctx)) base_outputs[ctx] = outputs(base, "base" + std::to_string(k));
+    const json changed = with(base, c.pointer, c.value);
+    std::string out;
+    try {
+      out = outputs(changed, "case" + std::to_string(k++));
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.pointer.substr(0, c.pointer.find('/', 1))), std::string::npos) << e.what();
+      continue;  // refused, naming where
+    }
+    EXPECT_NE(out, base_outputs[ctx]) << "the key changed nothing";
+  }
+}
+
+TEST(SceneKeys, OnePoissonRatioReachesEveryModel) {
+  json j = base_scene();
+  const auto dislocation = [&](const json& s) { return scene::scene_from_json(s, "s.json", ".").material; };
+  EXPECT_EQ(dislocation(j).dislocation.poisson, 0.34);  // the default: Table 1
+  j["material"]["poisson"] = 0.3;
+  EXPECT_EQ(dislocation(j).dislocation.poisson, 0.3);
+  j["material"]["model"] = "elastic";
+  EXPECT_EQ(dislocation(j).elastic.poisson, 0.3);
+  j["material"]["model"] = "j2";
+  EXPECT_EQ(dislocation(j).j2.poisson, 0.3);
+  j["material"]["j2"] = {{"poisson", 0.32}};
+  EXPECT_THROW(dislocation(j), InputError);  // given twice
+  j["material"].erase("poisson");
+  EXPECT_EQ(dislocation(j).j2.poisson, 0.32);
+}
