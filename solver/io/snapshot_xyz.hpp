@@ -9,7 +9,11 @@
 
 namespace annsph::io {
 
+enum class SnapshotField { velocity, von_mises, plastic_strain, temperature, density, pressure };
+inline constexpr const char* kSnapshotFieldNames[] = {"velocity",    "von_mises", "plastic_strain",
+                                                      "temperature", "density",   "pressure"};
+
 void write_snapshot_xyz(const std::string& path, const sph::Particles& p, double time,
-                        const std::vector<std::string>& fields);
+                        const std::vector<SnapshotField>& fields);
 
 }  // namespace annsph::io

@@ -33,14 +33,10 @@ void Simulation::build_neighbours(sph::Vec3Field& x) {
 }
 
 void Simulation::update_neighbours() {
-  if (!nl_.built_for(p_)) return build_neighbours(p_.x);
-  std::int64_t s[3];
-  nl_.displacement_sum(p_, s);
-  comm_.sum(s, 3);
-  double c[3];
-  sph::NeighbourList::mean_displacement(s, p_.n, c);
-  if (!comm_.any(nl_.moved(p_, c))) return;
-  if (!comm_.serial() && clock_.steps - balanced_at_ >= 50) balance();
+  const bool first = !nl_.built_for(p_);
+  if (!nl_.moved_beyond_skin(p_, [&](std::int64_t* s) { comm_.sum(s, 3); }, [&](bool b) { return comm_.any(b); }))
+    return;
+  if (!first && !comm_.serial() && clock_.steps - balanced_at_ >= 50) balance();
   build_neighbours(p_.x);
 }
 

@@ -64,11 +64,12 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
       if (!a.is_array()) o->fail("snapshot_fields", "an array of field names");
       for (size_t i = 0; i < a.size(); ++i) {
         const std::string f = a[i].is_string() ? a[i].get<std::string>() : "";
-        if (f != "velocity" && f != "von_mises" && f != "plastic_strain" && f != "temperature" && f != "density" &&
-            f != "pressure")
+        int k = 0;
+        while (k < 6 && f != io::kSnapshotFieldNames[k]) ++k;
+        if (k == 6)
           throw InputError(o->where("snapshot_fields") + "/" + std::to_string(i) +
                            ": expected one of velocity, von_mises, plastic_strain, temperature, density, pressure");
-        s.snapshot_fields.push_back(f);
+        s.snapshot_fields.push_back(static_cast<io::SnapshotField>(k));
       }
     }
   }

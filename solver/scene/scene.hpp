@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "../io/snapshot_xyz.hpp"
 #include "../material/eos/eos_config.hpp"
 #include "../material/material_config.hpp"
 #include "../run/integrators/integrator_kind.hpp"
@@ -35,7 +36,8 @@ struct Scene {
   // outputs
   long timeseries_every = 50;               // steps
   double snapshot_every = 0;                // s; 0 = only the final state
-  std::vector<std::string> snapshot_fields{"velocity", "von_mises", "plastic_strain", "temperature"};
+  std::vector<io::SnapshotField> snapshot_fields{io::SnapshotField::velocity, io::SnapshotField::von_mises,
+                                                 io::SnapshotField::plastic_strain, io::SnapshotField::temperature};
   double checkpoint_every = 10e-6;          // s of simulated time
   double progress_every_s = 5;              // wall seconds between progress lines
   nlohmann::json source;

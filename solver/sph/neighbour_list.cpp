@@ -173,18 +173,7 @@ bool NeighbourList::moved(const Particles& p, const double c[3]) const {
 }
 
 bool NeighbourList::update(const Particles& p) {
-  if (!built_for(p)) {
-    build(p);
-    return true;
-  }
-  // Pair separations change only by relative motion: subtracting the mean displacement keeps
-  // the test rigorous (|d_ij| <= |d_i - c| + |d_j - c| for any c) and stops a rod flying at
-  // the impact velocity from rebuilding every few steps.
-  std::int64_t s[3];
-  displacement_sum(p, s);
-  double c[3];
-  mean_displacement(s, p.n, c);
-  const bool m = moved(p, c);
+  const bool m = moved_beyond_skin(p, [](std::int64_t*) {}, [](bool b) { return b; });
   if (m) build(p);
   return m;
 }

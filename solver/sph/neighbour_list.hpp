@@ -29,8 +29,24 @@ class NeighbourList {
   const Vec3Field& build_positions() const { return x_at_build_; }
   Vec3Field& build_positions() { return x_at_build_; }  // to gather them for a checkpoint
   // Rebuilds if a particle moved more than skin/2 since the last build; returns true if it did.
-  // One rank only; across ranks the caller reduces the two halves of the test below.
+  // One rank; the solver runs the same test across ranks (moved_beyond_skin with its reductions).
   bool update(const Particles& p);
+  // The rebuild test: true if the list was never built for p, or an owned particle moved more than
+  // skin/2 relative to the mean displacement. sum_over_ranks sums 3 integers in place over the ranks,
+  // any_rank ors a flag over them (identity on one rank).
+  template <class SumOverRanks, class AnyRank>
+  bool moved_beyond_skin(const Particles& p, SumOverRanks&& sum_over_ranks, AnyRank&& any_rank) const {
+    if (!built_for(p)) return true;
+    // Pair separations change only by relative motion: subtracting the mean displacement keeps
+    // the test rigorous (|d_ij| <= |d_i - c| + |d_j - c| for any c) and stops a rod flying at
+    // the impact velocity from rebuilding every few steps.
+    std::int64_t s[3];
+    displacement_sum(p, s);
+    sum_over_ranks(s);
+    double c[3];
+    mean_displacement(s, p.n, c);
+    return any_rank(moved(p, c));
+  }
   // Displacement since the build of the owned particles, summed exactly (fixed point, 2^-40 m):
   // the same on every rank count and thread count once summed over ranks.
   void displacement_sum(const Particles& p, std::int64_t sum[3]) const;
