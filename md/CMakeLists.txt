@@ -4,7 +4,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(OpenSSL REQUIRED)
 
 add_library(annsph_md STATIC
-  src/md_config.cpp src/lammps_session.cpp src/isotherm_run.cpp src/curve_reduction.cpp src/training_set.cpp)
+  src/md_config.cpp src/lammps_input.cpp src/lammps_failure_report.cpp src/lammps_session.cpp src/isotherm_run.cpp src/curve_reduction.cpp src/training_set.cpp)
 target_include_directories(annsph_md PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(annsph_md PUBLIC annsph_common LAMMPS::lammps MPI::MPI_CXX PRIVATE OpenSSL::Crypto)
 

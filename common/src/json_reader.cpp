@@ -14,17 +14,59 @@ JsonReader::JsonReader(const json& node, std::string file, std::string path)
   if (!node_.is_object()) throw InputError(file_ + ": " + (path_.empty() ? "/" : path_) + ": expected a JSON object");
 }
 
-json JsonReader::parse_file(const std::string& file) {
-  const std::string text = read_text_file(file);
+namespace {
+// Where the parser is, for the duplicate-key check: one frame per open object or array.
+struct Frame {
+  bool object;
+  std::set<std::string> keys;
+  std::string key;
+  long index = 0;
+};
+std::string path_of(const std::vector<Frame>& st) {
+  std::string p;
+  for (const auto& f : st) p += "/" + (f.object ? f.key : std::to_string(f.index));
+  return p.empty() ? "/" : p;
+}
+}  // namespace
+
+json JsonReader::parse_text(const std::string& text, const std::string& file) {
+  std::vector<Frame> st;
+  const auto element_done = [&] {
+    if (!st.empty() && !st.back().object) ++st.back().index;
+  };
+  const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start: st.push_back({true, {}, "", 0}); break;
+      case json::parse_event_t::array_start: st.push_back({false, {}, "", 0}); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!st.empty()) st.pop_back();
+        element_done();
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = st.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          throw InputError(file + ": " + shorten(path_of(st), 300) + ": key given twice in the same object");
+        break;
+      }
+      case json::parse_event_t::value: element_done(); break;
+    }
+    return true;
+  };
   try {
-    return json::parse(text);
+    return json::parse(text, cb);
   } catch (const json::parse_error& e) {
     // byte offset -> line for an editor-friendly message
     long line = 1;
     for (size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
-    throw InputError(located(file, line, std::string("invalid JSON: ") + e.what()));
+    throw InputError(located(file, line, "invalid JSON: " + shorten(e.what(), 300)));
+  } catch (const json::exception& e) {  // out_of_range.406: a number beyond a double (1e999)
+    throw InputError(file + ": invalid JSON: " + shorten(e.what(), 300));
   }
 }
+
+json JsonReader::parse_file(const std::string& file) { return parse_text(read_text_file(file), file); }
 
 std::string JsonReader::where(const std::string& key) const {
   return file_ + ": " + path_ + "/" + key;
@@ -32,7 +74,7 @@ std::string JsonReader::where(const std::string& key) const {
 
 void JsonReader::fail(const std::string& key, const std::string& expected) const {
   std::string got;
-  if (const json* v = find(key)) got = ", got " + v->dump();
+  if (const json* v = find(key)) got = ", got " + shorten(v->dump());
   throw InputError(where(key) + ": expected " + expected + got);
 }
 
@@ -138,7 +180,7 @@ std::vector<double> JsonReader::numbers(const std::string& key,
   for (size_t i = 0; i < v->size(); ++i) {
     const json& e = (*v)[i];
     if (!e.is_number() || !std::isfinite(e.get<double>()))
-      throw InputError(where(key) + "/" + std::to_string(i) + ": expected a finite number, got " + e.dump());
+      throw InputError(where(key) + "/" + std::to_string(i) + ": expected a finite number, got " + shorten(e.dump()));
     out.push_back(e.get<double>());
   }
   return out;
@@ -149,7 +191,7 @@ void JsonReader::reject_unknown(const std::set<std::string>& known) const {
     if (known.count(it.key())) continue;
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw InputError(where(it.key()) + ": unknown key (known keys here: " + list + ")");
+    throw InputError(file_ + ": " + path_ + "/" + shorten(it.key()) + ": unknown key (known keys here: " + list + ")");
   }
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "annsph/common/error.hpp"
+#include "lammps_input.hpp"
 #include "lammps_session.hpp"
 
 namespace annsph::md {
@@ -42,8 +44,13 @@ std::string lammps_setup_commands(const MdConfig& c, double a0_m) {
     // host atoms become `el` at fraction x of the original host count
     s << "set type 1 type/fraction " << type << " " << num(x) << " " << c.seed + 17 * ++k << "\n";
   }
-  s << "pair_style " << c.pair_style << "\npair_coeff * * " << c.potential_file;
-  for (const auto& e : c.elements) s << " " << e;
+  // config strings are checked against what they can be, whoever built the MdConfig
+  if (c.pair_style != "eam/alloy" && c.pair_style != "adp") throw InputError("unsupported pair style " + shorten(c.pair_style));
+  s << "pair_style " << c.pair_style << "\npair_coeff * * " << lammps_quoted_path(c.potential_file);
+  for (const auto& e : c.elements) {
+    if (!is_element_symbol(e)) throw InputError("not a chemical symbol: \"" + shorten(e) + "\"");
+    s << " " << e;
+  }
   s << "\nneighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
     << "timestep " << num(c.timestep_s / kPs) << "\n"
     << "thermo_style custom step temp press pe ke etotal vol lx\nthermo 1000\n";

@@ -1,19 +1,25 @@
 #include "lammps_session.hpp"
 
+#include "lammps_failure_report.hpp"
+#include "lammps_input.hpp"
+
 #define LAMMPS_LIB_MPI 1  // before library.h: declares lammps_open() with a communicator
 #include <library.h>
 
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 namespace annsph::md {
 
-LammpsSession::LammpsSession(MPI_Comm comm, const std::string& log_file) {
+LammpsSession::LammpsSession(MPI_Comm comm, const std::string& log_file) : log_(log_file) {
   std::vector<std::string> args{"annsph-md", "-screen", "none", "-log", log_file, "-nocite"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
+  lammps_command_started(log_file, "(starting LAMMPS)");
   lmp_ = lammps_open(static_cast<int>(argv.size()), argv.data(), comm, nullptr);
+  lammps_command_finished();
   if (!lmp_) throw std::runtime_error("LAMMPS could not be started (log: " + log_file + ")");
 }
 
@@ -25,12 +31,18 @@ void LammpsSession::check(const std::string& what) {
   if (lammps_has_error(lmp_)) {
     char buf[2048] = {0};
     lammps_get_last_error_message(lmp_, buf, sizeof buf);
-    throw std::runtime_error("LAMMPS error in '" + what + "': " + buf);
+    lammps_command_started(log_, what);
+    lammps_command_finished();
+    throw std::runtime_error("LAMMPS failed in run " + std::filesystem::path(log_).stem().string() + ", command '" +
+                             what + "': " + buf + " (log: " + log_ + ")");
   }
 }
 
 void LammpsSession::command(const std::string& cmd) {
+  check_single_command(cmd);
+  lammps_command_started(log_, cmd);
   lammps_command(lmp_, cmd.c_str());
+  lammps_command_finished();
   check(cmd);
 }
 

@@ -3,7 +3,8 @@
 // The screen goes to a per-run log file, never the terminal. Debian's LAMMPS 20220106 is built
 // without C++ exceptions (lammps_config_has_exceptions() == 0), so a failing command ends the
 // process with LAMMPS's message in that log; our config validation runs first so that this
-// does not happen for user mistakes, and the driver names the log before each run.
+// does not happen for user mistakes, and lammps_failure_report.hpp names the run, the command
+// and the log's message when it does. Commands are single lines without control characters.
 #include <mpi.h>
 
 #include <string>
@@ -27,6 +28,7 @@ class LammpsSession {
 
  private:
   void check(const std::string& what);
+  std::string log_;
   void* lmp_ = nullptr;
 };
 

@@ -9,6 +9,7 @@
 
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
+#include "lammps_input.hpp"
 
 namespace annsph::md {
 namespace fs = std::filesystem;
@@ -39,7 +40,10 @@ MdConfig md_config_from_json(const nlohmann::json& j, const std::string& name, c
     const auto& e = j["elements"];
     if (!e.is_array() || e.empty()) r.fail("elements", "a non-empty array of element names");
     for (const auto& x : e) {
-      if (!x.is_string()) r.fail("elements", "element names as strings");
+      if (!x.is_string() || !is_element_symbol(x.get<std::string>()))
+        throw InputError(r.where("elements") + "/" + std::to_string(c.elements.size()) +
+                         ": expected a chemical symbol of the periodic table (\"Cu\", \"Al\", ...), got " +
+                         shorten(x.dump()));
       c.elements.push_back(x.get<std::string>());
     }
   }
@@ -64,7 +68,12 @@ MdConfig md_config_from_json(const nlohmann::json& j, const std::string& name, c
   const JsonReader pot = r.child("potential");
   pot.reject_unknown({"pair_style", "file"});
   c.pair_style = pot.one_of("pair_style", {"eam/alloy", "adp"}, c.pair_style);
-  c.potential_file = resolve_potential(pot.string("file", c.potential_file), base_dir, pot);
+  const std::string given = pot.string("file", c.potential_file);
+  if (const std::string why = lammps_path_problem(given); !why.empty()) pot.fail("file", "a file path LAMMPS can take, not " + why);
+  c.potential_file = resolve_potential(given, base_dir, pot);
+  if (const std::string why = lammps_path_problem(c.potential_file); !why.empty())
+    pot.fail("file", "a potential whose absolute path LAMMPS can take, not " + why);
+  check_setfl_elements(c.potential_file, c.elements);
   if (auto l = r.optional_child("lattice")) {
     l->reject_unknown({"type", "a0_guess_m", "repeat"});
     l->one_of("type", {"fcc"}, "fcc");

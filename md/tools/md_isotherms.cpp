@@ -11,6 +11,7 @@
 
 #include "annsph/common/error.hpp"
 #include "isotherm_run.hpp"
+#include "lammps_failure_report.hpp"
 #include "lammps_session.hpp"
 #include "md_config.hpp"
 #include "training_set.hpp"
@@ -148,8 +149,16 @@ int run(int argc, char** argv, int rank, int size) {
 }
 }  // namespace
 
+// LAMMPS (built without exceptions) ends a failing run through MPI_Abort; this wrapper (the
+// MPI profiling interface's hook) says which run and command failed, and why, before it.
+extern "C" int MPI_Abort(MPI_Comm comm, int errorcode) {
+  report_lammps_failure("md-isotherms");
+  return PMPI_Abort(comm, errorcode);
+}
+
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  install_lammps_exit_report("md-isotherms");
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);

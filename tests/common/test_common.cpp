@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "annsph/common/atomic_file.hpp"
+#include "annsph/common/error.hpp"
 #include "annsph/common/hdf5_io.hpp"
 #include "annsph/common/json_reader.hpp"
 #include "test_nets.hpp"
@@ -74,4 +75,42 @@ TEST(Hdf5, DatasetsUnitsAndStreaming) {
   EXPECT_FALSE(f.exists("/g/b/c"));
   EXPECT_THROW(f.read("/nope"), InputError);
   EXPECT_THROW(h5::File::open_read((dir / "none.h5").string()), InputError);
+}
+
+TEST(JsonReader, DuplicateKeysAreErrorsNamingTheirPath) {
+  EXPECT_NO_THROW(JsonReader::parse_text(R"({"a": {"b": 1}, "c": [{"b": 1}, {"b": 2}]})", "x.json"));
+  try {
+    JsonReader::parse_text(R"({"a": 1, "c": [{"b": 1}, {"d": 2, "d": 3}]})", "x.json");
+    FAIL() << "duplicate accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.json: /c/1/d: key given twice in the same object");
+  }
+}
+
+TEST(JsonReader, NumberBeyondADoubleNamesTheFile) {
+  try {
+    JsonReader::parse_text(R"({"end_time_s": 1e999})", "scene.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.json: invalid JSON"), std::string::npos) << e.what();
+  }
+}
+
+TEST(JsonReader, HugeTokensAreShortenedInErrors) {
+  const std::string huge(200000, 'x');
+  try {
+    JsonReader::parse_text("{\"k\": " + huge + "}", "big.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 1000u);
+  }
+  const nlohmann::json j = {{"k", huge}};
+  try {
+    JsonReader(j, "big.json").number("k");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 1000u);
+    EXPECT_NE(std::string(e.what()).find("(200002 bytes)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(shorten("a\nb"), "a\\x0ab");
 }

@@ -13,7 +13,10 @@ namespace annsph {
 class JsonReader {
  public:
   JsonReader(const nlohmann::json& node, std::string file, std::string path = "");
+  // Both throw InputError naming the file and line (syntax), the JSON path (a key given twice:
+  // nlohmann would keep the last one silently) or the number (beyond the range of a double).
   static nlohmann::json parse_file(const std::string& file);
+  static nlohmann::json parse_text(const std::string& text, const std::string& file);
 
   bool has(const std::string& key) const;
   JsonReader child(const std::string& key) const;  // required object
