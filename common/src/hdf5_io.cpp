@@ -230,13 +230,15 @@ std::string File::attr_string(const std::string& obj, const std::string& name) c
     char* s = nullptr;
     Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mt.id(), H5T_VARIABLE);
-    H5Aread(a.id(), mt.id(), &s);
+    // the file's character set (h5py writes UTF-8): HDF5 will not convert ASCII <-> UTF-8
+    H5Tset_cset(mt.id(), H5Tget_cset(type.id()));
+    if (H5Aread(a.id(), mt.id(), &s) < 0) fail(obj, "attribute '" + name + "' cannot be read as a string");
     std::string out = s ? s : "";
     H5free_memory(s);
     return out;
   }
   std::string s(H5Tget_size(type.id()), '\0');
-  H5Aread(a.id(), type.id(), s.data());
+  if (H5Aread(a.id(), type.id(), s.data()) < 0) fail(obj, "attribute '" + name + "' cannot be read as a string");
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
 }

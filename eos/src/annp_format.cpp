@@ -187,7 +187,7 @@ AnnNet read_annp(std::istream& in, const std::string& name) {
 }
 
 AnnNet read_annp_file(const std::string& path) {
-  std::ifstream in(path);
+  std::istringstream in(read_text_file(path, std::size_t(64) << 20));  // a regular file: /dev/zero would never end
   if (!in) throw InputError(path + ": cannot open EOS file");
   return read_annp(in, path);
 }

@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "annsph/common/atomic_file.hpp"
 #include "annsph/eos/ann_eos.hpp"
+#include "annsph/eos/sidecar.hpp"
 #include "annsph/eos/inverse.hpp"
 #include "batch.hpp"
 
@@ -48,6 +50,9 @@ int main(int argc, char** argv) {
     if (!in_path.empty() || !out_path.empty()) {
       if (in_path.empty() || out_path.empty()) throw InputError("--in and --out go together");
       if (rho || E || P || T) throw InputError("--in/--out cannot be combined with --rho/--E/--P/--T");
+      check_output_target(out_path);
+      refuse_output_equal_to_input("--out", out_path,
+                                   {{"--eos", eos_path}, {"--eos sidecar", eos::sidecar_path(eos_path)}, {"--in", in_path}});
       const long n = is_hdf5(in_path) ? (is_hdf5(out_path) ? query::batch_hdf5(eos, in_path, out_path)
                                                           : throw InputError("HDF5 input needs an .h5 output"))
                                       : query::batch_csv(eos, in_path, out_path);
@@ -92,5 +97,8 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "eos-query: error: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {  // not the user's input: still a message, not an abort
+    std::fprintf(stderr, "eos-query: internal error: %s\n", e.what());
+    return 3;
   }
 }

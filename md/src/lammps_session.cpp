@@ -1,5 +1,6 @@
 #include "lammps_session.hpp"
 
+#include "annsph/common/atomic_file.hpp"
 #include "lammps_failure_report.hpp"
 #include "lammps_input.hpp"
 
@@ -17,6 +18,7 @@ LammpsSession::LammpsSession(MPI_Comm comm, const std::string& log_file) : log_(
   std::vector<std::string> args{"annsph-md", "-screen", "none", "-log", log_file, "-nocite"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
+  prepare_output_file(log_file);  // LAMMPS fopen()s it: a symlink planted there is refused first
   lammps_command_started(log_file, "(starting LAMMPS)");
   lmp_ = lammps_open(static_cast<int>(argv.size()), argv.data(), comm, nullptr);
   lammps_command_finished();

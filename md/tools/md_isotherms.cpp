@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
 #include "isotherm_run.hpp"
 #include "lammps_failure_report.hpp"
@@ -35,6 +36,8 @@ int run(int argc, char** argv, int rank, int size) {
   }
 
   const MdConfig cfg = load_md_config(config_path);  // every rank validates: all fail alike
+  check_output_target(out);
+  refuse_output_equal_to_input("--out", out, {{"--config", config_path}, {"the potential file", cfg.potential_file}});
   const std::string hash = config_hash(cfg);
   const std::string parts = out + ".parts";
   if (rank == 0) fs::create_directories(parts);

@@ -36,10 +36,10 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
     }
     write_text_atomically(ts_path, [&](std::ostream& o) { o << kept; });
   }
-  std::ofstream ts;
-  if (writer) ts.open(ts_path, resumed ? std::ios::app : std::ios::trunc);
+  std::unique_ptr<std::ostream> ts;  // opened with O_NOFOLLOW: never through a planted symlink
+  if (writer) ts = open_output_stream(ts_path, resumed);
   if (writer && !resumed)
-    ts << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
+    *ts << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
   auto row = [&] {
     sim.sync_state();
     if (!writer) return;
@@ -48,7 +48,7 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
     std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
                   sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles()), d.max_von_mises,
                   d.max_temperature);
-    ts << b << std::flush;  // a killed run keeps its history up to the last row
+    *ts << b << std::flush;  // a killed run keeps its history up to the last row
   };
   const std::string ckpt = (fs::path(dir) / "checkpoint.h5").string();
   double next_snap = sc.snapshot_every > 0 ? sim.time() + sc.snapshot_every : 1e300;
@@ -122,7 +122,7 @@ ShotOutcome run_shot(Simulation& sim, const std::string& dir, bool resumed, bool
     }
   }
   row();
-  if (writer) ts.close();
+  if (writer) ts.reset();
   snapshot("final.xyz");
   io::write_checkpoint(ckpt, sim);  // also gathers the state for what follows
   const Diagnostics d = sim.diagnostics();

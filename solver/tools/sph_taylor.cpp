@@ -7,7 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <omp.h>
+#include <unistd.h>
 
+#include <utility>
+#include <vector>
+
+#include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
 #include "../io/checkpoint.hpp"
@@ -22,10 +27,50 @@ int run_cli(int argc, char** argv);
 
 int main(int argc, char** argv) {
   const parallel::Environment mpi(argc, argv);
-  return run_cli(argc, argv);
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {  // not the user's input: still a message, not an abort
+    std::fprintf(stderr, "sph-taylor: internal error: %s\n", e.what());
+    if (!parallel::Comm::world().serial()) MPI_Abort(MPI_COMM_WORLD, 3);
+    return 3;
+  }
 }
 
 namespace {
+namespace fs = std::filesystem;
+
+// The output folder must be a directory we can write; a new run (not --restart) first removes
+// the outputs of an earlier run there, so that old snapshots are not numbered on from and an
+// old summary.json does not stand beside a new failure.json. Only this tool's own file names
+// are removed, and symlinks are removed, not followed.
+void prepare_output_dir(const std::string& out, bool restart,
+                        const std::vector<std::pair<std::string, fs::path>>& inputs) {
+  if (out.empty()) throw InputError("--out: empty path; expected an output directory");
+  std::error_code ec;
+  const auto st = fs::symlink_status(out, ec);
+  if (st.type() != fs::file_type::not_found && !fs::is_directory(out, ec))
+    throw InputError("--out " + out + ": exists and is not a directory");
+  fs::create_directories(fs::path(out) / "snapshots", ec);
+  if (ec) throw InputError("--out " + out + ": cannot create the output directory: " + ec.message());
+  if (::access(out.c_str(), W_OK) != 0 || ::access((fs::path(out) / "snapshots").c_str(), W_OK) != 0)
+    throw InputError("--out " + out + ": directory is not writable");
+  for (const char* name : {"summary.json", "failure.json", "timeseries.csv", "checkpoint.h5"})
+    refuse_output_equal_to_input("--out", fs::path(out) / name, inputs);
+  std::vector<fs::path> stale{fs::path(out) / "summary.json", fs::path(out) / "failure.json"};
+  if (!restart) {
+    stale.push_back(fs::path(out) / "timeseries.csv");
+    stale.push_back(fs::path(out) / "checkpoint.h5");
+    for (const auto& e : fs::directory_iterator(fs::path(out) / "snapshots", ec)) {
+      const std::string n = e.path().filename().string();
+      if ((n.rfind("snap_", 0) == 0 || n == "final.xyz") && e.path().extension() == ".xyz") stale.push_back(e.path());
+    }
+  }
+  for (const auto& p : stale) {
+    const auto t = fs::symlink_status(p, ec).type();
+    if (t == fs::file_type::regular || t == fs::file_type::symlink) fs::remove(p, ec);
+  }
+}
+
 int run_cli(int argc, char** argv) {
   const parallel::Comm comm = parallel::Comm::world();
   CLI::App app{"3D SPH Taylor impact with dislocation plasticity and an ANN equation of state (SI units)"};
@@ -50,7 +95,7 @@ int run_cli(int argc, char** argv) {
     }
     const scene::Scene s =
         scene::scene_from_json(j, scene_path, std::filesystem::absolute(scene_path).parent_path().string());
-    std::filesystem::create_directories(out);
+    prepare_output_dir(out, restart, {{"--scene", scene_path}, {"--eos", s.eos_file}});
     running = true;
     run::Simulation sim(s, comm);
     const bool root = comm.rank() == 0;
@@ -68,6 +113,13 @@ int run_cli(int argc, char** argv) {
                 o.end_reason.c_str(), sim.time() * 1e6, sim.steps(), o.summary["final_length_mm"].get<double>(),
                 o.summary["final_diameter_mm"].get<double>(), o.summary["wall_time_s"].get<double>());
     return 0;
+  } catch (const fs::filesystem_error& e) {  // an output that cannot be written: the user's setup
+    if (running && !comm.serial()) {
+      std::fprintf(stderr, "sph-taylor: rank %d: error: %s\n", comm.rank(), e.what());
+      MPI_Abort(MPI_COMM_WORLD, 2);
+    }
+    if (comm.rank() == 0) std::fprintf(stderr, "sph-taylor: error: %s\n", e.what());
+    return 2;
   } catch (const InputError& e) {
     if (running && !comm.serial()) {
       std::fprintf(stderr, "sph-taylor: rank %d: error: %s\n", comm.rank(), e.what());

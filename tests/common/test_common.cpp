@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <fstream>
 
 #include "annsph/common/atomic_file.hpp"
@@ -113,4 +117,95 @@ TEST(JsonReader, HugeTokensAreShortenedInErrors) {
     EXPECT_NE(std::string(e.what()).find("(200002 bytes)"), std::string::npos) << e.what();
   }
   EXPECT_EQ(shorten("a\nb"), "a\\x0ab");
+}
+
+namespace {
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+int temp_files_in(const std::filesystem::path& dir) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) n += e.path().filename().string().find(".tmp.") != std::string::npos;
+  return n;
+}
+}  // namespace
+
+TEST(OutputFile, RefusesToReplaceADeviceOrADirectory) {
+  EXPECT_THROW(write_text_atomically("/dev/null", [](std::ostream& o) { o << "x"; }), InputError);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  const auto dir = annsph::test::temp_dir("outdev");
+  std::filesystem::create_symlink("/dev/null", dir / "link");
+  EXPECT_THROW(write_text_atomically(dir / "link", [](std::ostream& o) { o << "x"; }), InputError);
+  std::filesystem::create_directory(dir / "sub");
+  EXPECT_THROW(write_text_atomically(dir / "sub", [](std::ostream& o) { o << "x"; }), InputError);
+  EXPECT_THROW(write_text_atomically("", [](std::ostream& o) { o << "x"; }), InputError);
+  EXPECT_EQ(temp_files_in(dir), 0);
+}
+
+TEST(OutputFile, PlantedTempNameSymlinksAreNotFollowed) {
+  const auto dir = annsph::test::temp_dir("outlink");
+  std::ofstream(dir / "victim") << "precious\n";
+  // the old scheme's predictable names, and a few others
+  for (const std::string& n : std::vector<std::string>{".out.txt.tmp." + std::to_string(::getpid()), ".out.txt.tmp", ".out.txt.tmp.XXXXXX"})
+    std::filesystem::create_symlink(dir / "victim", dir / n);
+  write_text_atomically(dir / "out.txt", [](std::ostream& o) { o << "new\n"; });
+  EXPECT_EQ(slurp(dir / "victim"), "precious\n");
+  EXPECT_EQ(slurp(dir / "out.txt"), "new\n");
+  EXPECT_EQ(std::filesystem::status(dir / "out.txt").permissions() & std::filesystem::perms::owner_read,
+            std::filesystem::perms::owner_read);
+}
+
+TEST(OutputFile, AppendStreamsAndLibraryLogsRefuseAPlantedSymlink) {
+  const auto dir = annsph::test::temp_dir("outappend");
+  std::ofstream(dir / "victim") << "precious\n";
+  std::filesystem::create_symlink(dir / "victim", dir / "timeseries.csv");
+  std::filesystem::create_symlink(dir / "victim", dir / "reference.log");
+  EXPECT_THROW(open_output_stream(dir / "timeseries.csv", false), InputError);
+  EXPECT_THROW(open_output_stream(dir / "timeseries.csv", true), InputError);
+  EXPECT_THROW(prepare_output_file(dir / "reference.log"), InputError);
+  EXPECT_EQ(slurp(dir / "victim"), "precious\n");
+  {
+    auto s = open_output_stream(dir / "ts.csv", false);
+    *s << "a\n";
+  }
+  {
+    auto s = open_output_stream(dir / "ts.csv", true);
+    *s << "b\n";
+  }
+  EXPECT_EQ(slurp(dir / "ts.csv"), "a\nb\n");
+}
+
+TEST(OutputFile, OutputEqualToAnInputIsRefused) {
+  const auto dir = annsph::test::temp_dir("outsame");
+  std::ofstream(dir / "in.csv") << "rho,E\n";
+  std::filesystem::create_symlink(dir / "in.csv", dir / "alias.csv");
+  EXPECT_THROW(refuse_output_equal_to_input("--out", dir / "in.csv", {{"--in", dir / "in.csv"}}), InputError);
+  EXPECT_THROW(refuse_output_equal_to_input("--out", dir / "alias.csv", {{"--in", dir / "in.csv"}}), InputError);
+  EXPECT_THROW(refuse_output_equal_to_input("--out", dir / "." / "in.csv", {{"--in", dir / "in.csv"}}), InputError);
+  EXPECT_NO_THROW(refuse_output_equal_to_input("--out", dir / "out.csv", {{"--in", dir / "in.csv"}}));
+}
+
+TEST(OutputFile, ReadingADeviceIsRefusedNotEndless) {
+  EXPECT_THROW(read_text_file("/dev/zero"), InputError);
+  const auto dir = annsph::test::temp_dir("readdir");
+  EXPECT_THROW(read_text_file(dir), InputError);
+}
+
+TEST(OutputFile, SigtermRemovesTheTemporaryFile) {
+  const auto dir = annsph::test::temp_dir("outsig");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    write_text_atomically(dir / "out.txt", [](std::ostream& o) {
+      o << "half";
+      o.flush();
+      ::raise(SIGTERM);
+    });
+    ::_exit(0);
+  }
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  EXPECT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM) << st;
+  EXPECT_EQ(temp_files_in(dir), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.txt"));
 }

@@ -33,6 +33,9 @@ RawSet read_raw_set(const std::string& path, const std::string& group, bool requ
       throw InputError(path + ": " + ds + ": has " + std::to_string(dst[q]->size()) + " entries, " + group +
                        "/rho has " + std::to_string(d.rho.size()));
   }
+  if (required && d.rho.size() < 4)
+    throw InputError(path + ": " + group + ": has " + std::to_string(d.rho.size()) +
+                     " pairs; at least 4 are needed to train (train, held-out and a range)");
   for (size_t i = 0; i < d.rho.size(); ++i)
     if (!(d.rho[i] > 0)) throw InputError(path + ": " + group + "/rho: entry " + std::to_string(i) + " is not positive");
   return d;
@@ -43,6 +46,7 @@ Normaliser Normaliser::from_data(const RawSet& d, double pad) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     return eos::Range{*lo, *hi};
   };
+  if (d.rho.empty()) throw InputError("training set: no pairs; nothing to fit");
   Normaliser n;
   for (const auto* v : {&d.rho, &d.E}) {
     const eos::Range r = range(*v);

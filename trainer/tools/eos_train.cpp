@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
 #include "annsph/common/provenance.hpp"
@@ -33,6 +34,17 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (curve.empty()) curve = out + ".curve.csv";
   try {
+    // every output is checked before hours of training, not after
+    for (const auto& [opt, path] : {std::pair<const char*, std::string>{"--out", out}, {"--out sidecar", eos::sidecar_path(out)},
+                                    {"--curve", curve}}) {
+      try {
+        check_output_target(path);
+      } catch (const InputError& e) {
+        throw InputError(std::string(opt) + ": " + e.what());
+      }
+      refuse_output_equal_to_input(opt, path, {{"--data", data}, {"--config", config}});
+    }
+    if (curve == out || curve == eos::sidecar_path(out)) throw InputError("--curve must differ from --out and its sidecar");
     const TrainConfig cfg = config.empty() ? train_config_from_json(nlohmann::json::object(), "(defaults)")
                                            : load_train_config(config);
     const RawSet d = read_raw_set(data, "/dataset", true);
@@ -86,5 +98,8 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "eos-train: error: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {  // not the user's input: still a message, not an abort
+    std::fprintf(stderr, "eos-train: internal error: %s\n", e.what());
+    return 3;
   }
 }
