@@ -20,3 +20,5 @@ foreach(stage md trainer solver pipelines)
     add_subdirectory(${stage})
   endif()
 endforeach()
+
+add_subdirectory(fuzz)
