@@ -16,6 +16,7 @@ PKGS=(
   lammps liblammps-dev lammps-data
   liblbfgspp-dev
   python3 python3-numpy python3-matplotlib python3-h5py
+  clang libclang-rt-14-dev libomp-dev
 )
 
 SUDO=""

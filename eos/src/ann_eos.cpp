@@ -1,5 +1,7 @@
 #include "annsph/eos/ann_eos.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <sstream>
 #include <vector>
@@ -46,7 +48,24 @@ AnnEos::AnnEos(AnnNet net, Range rho_box, Range E_box, RangePolicy policy)
 
 AnnEos AnnEos::load(const std::string& path, RangePolicy policy) {
   AnnNet net = read_annp_file(path);
-  if (auto sc = read_sidecar_if_present(path)) return AnnEos(std::move(net), sc->rho_training, sc->E_training, policy);
+  if (auto sc = read_sidecar_if_present(path)) {
+    // the sidecar may narrow the box the net was normalised on, never widen it: beyond the
+    // file's own min/max the net extrapolates while claiming to be in range
+    const char* name[2] = {"rho", "E"};
+    const Range box[2] = {sc->rho_training, sc->E_training};
+    for (int q = 0; q < 2; ++q) {
+      const Range f = net.input_ranges()[q];
+      const double tol = 1e-9 * (std::fabs(f.min) + std::fabs(f.max));
+      if (box[q].min < f.min - tol || box[q].max > f.max + tol) {
+        std::ostringstream m;
+        m.precision(10);
+        m << sidecar_path(path) << ": /training_ranges/" << name[q] << ": [" << box[q].min << ", " << box[q].max
+          << "] is wider than the EOS file's own input range [" << f.min << ", " << f.max << "]";
+        throw InputError(m.str());
+      }
+    }
+    return AnnEos(std::move(net), sc->rho_training, sc->E_training, policy);
+  }
   return AnnEos(std::move(net), policy);
 }
 

@@ -90,7 +90,7 @@ long batch_csv(const AnnEos& eos, const std::string& in_path, const std::string&
       const std::string k = canonical(header[c]);
       int* slot = k == "rho" ? &irho : k == "E" ? &iE : k == "P" ? &iP : k == "T" ? &iT : nullptr;
       if (!slot)
-        throw InputError(located(in_path, lineno, "unknown column '" + header[c] +
+        throw InputError(located(in_path, lineno, "unknown column '" + shorten(header[c]) +
                                                       "' (expected rho[_kg_m3], E[_J_kg], P[_Pa], T[_K])"));
       *slot = static_cast<int>(c);
     }
@@ -130,13 +130,16 @@ long batch_csv(const AnnEos& eos, const std::string& in_path, const std::string&
         char* end = nullptr;
         const double v = std::strtod(cells[c].c_str(), &end);
         if (cells[c].empty() || *end != '\0' || !std::isfinite(v))
-          throw InputError(located(in_path, lineno, "expected a finite number for " + header[c] + ", found '" +
-                                                        cells[c] + "'"));
+          throw InputError(located(in_path, lineno, "expected a finite number for " + shorten(header[c]) + ", found '" +
+                                                        shorten(cells[c]) + "'"));
         (c == ia ? chunk.a : chunk.b).push_back(v);
       }
       if (chunk.a.size() == kChunk) flush();
     }
     if (!chunk.a.empty()) flush();
+    if (failed && eos.policy() == RangePolicy::Error)  // the output is then not written
+      throw InputError(in_path + ": " + std::to_string(failed) + " of " + std::to_string(total) +
+                       " points have no solution in the training box (--policy warn or clamp writes them as NaN rows)");
   });
   if (failed) std::fprintf(stderr, "eos-query: %ld of %ld points have no solution in the training box (NaN rows)\n", failed, total);
   return total;

@@ -59,6 +59,9 @@ long batch_hdf5(const AnnEos& eos, const std::string& in_path, const std::string
       out.append("/K", s.K.data(), cnt);
       out.append_u8("/in_range", s.in_range.data(), cnt);
     }
+    if (failed && eos.policy() == RangePolicy::Error)  // the output is then not written
+      throw InputError(in_path + ": " + std::to_string(failed) + " of " + std::to_string(n) +
+                       " points have no solution in the training box (--policy warn or clamp writes them as NaN rows)");
   });
   if (failed) std::fprintf(stderr, "eos-query: %ld of %ld points have no solution in the training box (NaN rows)\n", failed, n);
   return n;

@@ -5,7 +5,9 @@
 //   eos-query --eos FILE --in pts.csv|.h5 --out res.csv|.h5   batch, streaming
 // SI units throughout (rho kg/m^3, E J/kg, P Pa, T K, K Pa). Exit 2 on bad input or no solution.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    for (const auto& [name, v] : {std::pair{"--rho", rho}, {"--E", E}, {"--P", P}, {"--T", T}})
+      if (v && !std::isfinite(*v)) throw InputError(std::string(name) + ": expected a finite number, got " + std::to_string(*v));
     AnnEos eos = AnnEos::load(eos_path, parse_range_policy(policy_name));
 
     if (!in_path.empty() || !out_path.empty()) {
