@@ -2,7 +2,7 @@
 # elastic, j2, dislocation/), parallel/ (MPI slabs and halos), scene/ (JSON), run/ (step and shot), io/ (outputs).
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
-  sph/particles.cpp sph/kernel_normalisation.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
+  sph/particles.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/neighbour_list.cpp sph/rates.cpp sph/rod_geometry.cpp
   material/material.cpp material/elastic.cpp material/j2.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/eos/solver_eos.cpp

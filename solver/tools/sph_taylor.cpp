@@ -16,6 +16,7 @@
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
 #include "../io/checkpoint.hpp"
+#include "../sph/memory_estimate.hpp"
 #include "../run/shot_runner.hpp"
 #include "../scene/scene.hpp"
 
@@ -80,6 +81,10 @@ int run_cli(int argc, char** argv) {
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--eos", eos_file, "EOS file overriding the scene's /eos/file (type ann)")->check(CLI::ExistingFile);
   app.add_flag("--restart", restart, "continue from OUT/checkpoint.h5");
+  double max_memory = 0;
+  app.add_option("--max-memory", max_memory,
+                 "bytes the shot may use on this machine, all ranks together (default: its physical memory); checked "
+                 "before allocating")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -95,6 +100,19 @@ int run_cli(int argc, char** argv) {
     }
     const scene::Scene s =
         scene::scene_from_json(j, scene_path, std::filesystem::absolute(scene_path).parent_path().string());
+    {
+      const double n = sph::rod_particle_count(s.length, s.diameter, s.spacing);
+      const double need = sph::shot_memory_bytes(n) * comm.size(), have = max_memory > 0 ? max_memory : sph::machine_memory_bytes();
+      if (have > 0 && need > have) {
+        char b[400];
+        std::snprintf(b, sizeof b,
+                      "%s: /particles/spacing_m: about %.3g particles need an estimated %.3g GB, more than the %.3g GB %s; "
+                      "use a coarser spacing or --max-memory BYTES to override",
+                      scene_path.c_str(), n, need / 1e9, have / 1e9,
+                      max_memory > 0 ? "allowed by --max-memory" : "of this machine's memory");
+        throw InputError(b);
+      }
+    }
     prepare_output_dir(out, restart, {{"--scene", scene_path}, {"--eos", s.eos_file}});
     running = true;
     run::Simulation sim(s, comm);

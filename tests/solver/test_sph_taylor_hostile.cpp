@@ -95,3 +95,24 @@ TEST(SphTaylorHostile, PlantedTimeseriesSymlinkIsNotWrittenThrough) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious\n");
   EXPECT_FALSE(fs::is_symlink(dir / "out" / "timeseries.csv"));
 }
+
+TEST(SphTaylorHostile, ASpacingTooFineForTheMemoryIsRefusedWithTheEstimate) {
+  const auto dir = test::temp_dir("sphmem");
+  auto j = tiny_scene();
+  j["rod"] = {{"length_m", 0.040}, {"diameter_m", 0.008}};
+  j["particles"]["spacing_m"] = 2.4e-5;  // about 3e8 particles
+  std::ofstream(dir / "s.json") << j.dump();
+  auto r = sph(dir / "s.json", (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("particles need an estimated"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("of this machine's memory"), std::string::npos) << r.output;
+  // a small shot under a limit below its estimate is refused too: --max-memory decides
+  r = sph(dir / "s.json", (dir / "out").string() + " --max-memory 1e6");
+  EXPECT_EQ(r.code, 2) << r.output;
+  std::ofstream(dir / "small.json") << tiny_scene().dump();
+  r = sph(dir / "small.json", (dir / "out2").string() + " --max-memory 1e6");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("allowed by --max-memory"), std::string::npos) << r.output;
+  r = sph(dir / "small.json", (dir / "out2").string() + " --max-memory 1e9");
+  EXPECT_EQ(r.code, 0) << r.output;
+}

@@ -1,0 +1,24 @@
+#include "memory_estimate.hpp"
+
+#include <unistd.h>
+
+#include <numbers>
+
+namespace annsph::sph {
+
+double rod_particle_count(double length_m, double diameter_m, double spacing_m) {
+  const double volume = std::numbers::pi / 4 * diameter_m * diameter_m * length_m;
+  return 2 * volume / (spacing_m * spacing_m * spacing_m);
+}
+
+double shot_memory_bytes(double particles) {
+  constexpr double kPerParticle = 1600, kBase = 64e6;
+  return kBase + kPerParticle * particles;
+}
+
+double machine_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
+
+}  // namespace annsph::sph
