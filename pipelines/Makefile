@@ -61,7 +61,11 @@ DATA  := $(RUN)/md/isotherms.h5
 EOS   := $(RUN)/eos/Cu.EOS.ANNp
 CHECK := $(RUN)/eos-check/validation.csv
 
-SHOT_NAMES := $(shell $(PYTHON) -c "import csv;print(' '.join('v'+r['velocity_m_s'] for r in csv.DictReader(l for l in open('$(TABLE)') if not l.startswith('#'))))")
+# Shot names become file names and shell words in recipes: only plain decimal velocities pass.
+SHOT_NAMES := $(shell $(PYTHON) -c "import csv,re;v=[r['velocity_m_s'].strip() for r in csv.DictReader(l for l in open('$(TABLE)') if not l.startswith('#'))];print(' '.join('v'+x if re.fullmatch(r'[0-9]+([.][0-9]+)?',x) else '__invalid_velocity__' for x in v))")
+ifneq ($(filter __invalid_velocity__,$(SHOT_NAMES)),)
+$(error $(TABLE): column velocity_m_s: expected plain decimal numbers (e.g. 92.6) in every row)
+endif
 SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json

@@ -10,3 +10,9 @@ add_test(NAME pipeline_quick_report_is_complete
 set_tests_properties(pipeline_quick_report_is_complete PROPERTIES DEPENDS pipeline_quick_end_to_end LABELS pipelines
                      FIXTURES_REQUIRED pipeline_quick)
 set_tests_properties(pipeline_quick_end_to_end PROPERTIES FIXTURES_SETUP pipeline_quick)
+
+# A velocity cell that is not a plain number must stop Make before any recipe (shell word) sees it.
+add_test(NAME pipelines_refuse_hostile_shot_names
+  COMMAND make -n -C ${CMAKE_SOURCE_DIR}/pipelines PRESET=quick TABLE=${CMAKE_CURRENT_SOURCE_DIR}/data/hostile_table_a1.csv all)
+set_tests_properties(pipelines_refuse_hostile_shot_names PROPERTIES LABELS pipelines
+  PASS_REGULAR_EXPRESSION "column velocity_m_s: expected plain decimal numbers")
