@@ -17,6 +17,7 @@ PKGS=(
   liblbfgspp-dev
   python3 python3-numpy python3-matplotlib python3-h5py
   gfortran python3-dev pybind11-dev python3-pybind11
+  clang libclang-rt-14-dev libomp-dev
 )
 
 SUDO=""

@@ -7,11 +7,15 @@
 //   eos-query --eos FILE --check-table T.h5   bilinear table vs net at cell centres (JSON)
 // SI units throughout (rho kg/m^3, E J/kg, P Pa, T K, K Pa). Exit 2 on bad input or no solution.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "annsph/common/atomic_file.hpp"
 #include "annsph/eos/ann_eos.hpp"
+#include "annsph/eos/sidecar.hpp"
 #include "annsph/eos/inverse.hpp"
 #include "batch.hpp"
 #include "table.hpp"
@@ -51,6 +55,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    for (const auto& [name, v] : {std::pair{"--rho", rho}, {"--E", E}, {"--P", P}, {"--T", T}})
+      if (v && !std::isfinite(*v)) throw InputError(std::string(name) + ": expected a finite number, got " + std::to_string(*v));
     AnnEos eos = AnnEos::load(eos_path, parse_range_policy(policy_name));
 
     if (!table_path.empty() || !check_path.empty()) {
@@ -75,6 +81,9 @@ int main(int argc, char** argv) {
     if (!in_path.empty() || !out_path.empty()) {
       if (in_path.empty() || out_path.empty()) throw InputError("--in and --out go together");
       if (rho || E || P || T) throw InputError("--in/--out cannot be combined with --rho/--E/--P/--T");
+      check_output_target(out_path);
+      refuse_output_equal_to_input("--out", out_path,
+                                   {{"--eos", eos_path}, {"--eos sidecar", eos::sidecar_path(eos_path)}, {"--in", in_path}});
       const long n = is_hdf5(in_path) ? (is_hdf5(out_path) ? query::batch_hdf5(eos, in_path, out_path)
                                                           : throw InputError("HDF5 input needs an .h5 output"))
                                       : query::batch_csv(eos, in_path, out_path);
@@ -119,5 +128,8 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "eos-query: error: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {  // not the user's input: still a message, not an abort
+    std::fprintf(stderr, "eos-query: internal error: %s\n", e.what());
+    return 3;
   }
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "annsph/common/atomic_file.hpp"
 
@@ -25,9 +26,9 @@ Timeseries::Timeseries(const std::string& dir, bool writer, bool resumed, double
   if (!writer_) return;
   const std::string path = (fs::path(dir) / "timeseries.csv").string();
   if (resumed && fs::exists(path)) drop_rows_after(path, resumed_at);
-  out_.open(path, resumed ? std::ios::app : std::ios::trunc);
+  out_ = open_output_stream(path, resumed);
   if (!resumed)
-    out_ << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
+    *out_ << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";
 }
 
 void Timeseries::row(run::Simulation& sim) {
@@ -38,11 +39,11 @@ void Timeseries::row(run::Simulation& sim) {
   std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
                 sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles()), d.max_von_mises,
                 d.max_temperature);
-  out_ << b << std::flush;  // a killed run keeps its history up to the last row
+  *out_ << b << std::flush;  // a killed run keeps its history up to the last row
 }
 
 void Timeseries::close() {
-  if (writer_) out_.close();
+  if (writer_) out_.reset();
 }
 
 }  // namespace annsph::shot

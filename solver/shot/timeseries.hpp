@@ -1,6 +1,7 @@
 #pragma once
 // DIR/timeseries.csv: one row of the rod's state (SI, units in the header) per call.
-#include <fstream>
+#include <memory>
+#include <ostream>
 #include <string>
 
 #include "../run/simulation.hpp"
@@ -17,7 +18,7 @@ class Timeseries {
 
  private:
   bool writer_;
-  std::ofstream out_;
+  std::unique_ptr<std::ostream> out_;  // opened with O_NOFOLLOW: never through a planted symlink
 };
 
 }  // namespace annsph::shot
