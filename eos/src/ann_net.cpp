@@ -5,25 +5,18 @@
 #include <string>
 
 #include "annsph/common/error.hpp"
+#include "ann_block_kernels.hpp"
 
 namespace annsph::eos {
+using namespace detail;
 namespace {
 
 inline double leaky(double z) { return z >= 0 ? z : kLeakySlope * z; }
 inline double leaky_slope(double z) { return z >= 0 ? 1.0 : kLeakySlope; }
 inline double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 
-// A portable build still runs the kernels with AVX2/FMA where the CPU has them: GCC compiles
-// a clone per target and picks one at load time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
-#define ANNSPH_MULTIVERSION __attribute__((target_clones("default", "arch=x86-64-v3")))
-#else
-#define ANNSPH_MULTIVERSION
-#endif
-
 constexpr int kStackWidth = 64;  // scalar path keeps buffers on the stack up to this width
 constexpr int kStackInputs = 4;
-constexpr int kBlock = 64;       // batched path: states per block (buffers stay in L1)
 
 }  // namespace
 
@@ -202,48 +195,6 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* ja
   }
 }
 
-namespace {
-
-// out[k][c] = (c < nbias ? b[k] : 0) + sum_m w[k][m] in[m][c], for cols columns, with
-// neuron-major blocks (row stride ld). Accumulators for kChunk columns are a local array, so
-// they stay in registers across the m loop: one load and one FMA per multiply.
-constexpr int kChunk = 16;
-[[gnu::always_inline]] inline void layer_block(int nout, int nin, const double* __restrict w /*row-major*/, const double* __restrict b,
-                 const double* __restrict in, double* __restrict out, int ld, int cols, int nbias) {
-  for (int k = 0; k < nout; ++k) {
-    const double* wk = w + static_cast<size_t>(k) * nin;
-    for (int c0 = 0; c0 < cols; c0 += kChunk) {
-      double acc[kChunk];
-      const double init = c0 < nbias ? b[k] : 0.0;
-      for (int c = 0; c < kChunk; ++c) acc[c] = init;
-      for (int m = 0; m < nin; ++m) {
-        const double wkm = wk[m];
-        const double* row = in + static_cast<size_t>(m) * ld + c0;
-        for (int c = 0; c < kChunk; ++c) acc[c] += wkm * row[c];
-      }
-      double* o = out + static_cast<size_t>(k) * ld + c0;
-      for (int c = 0; c < kChunk; ++c) o[c] = acc[c];
-    }
-  }
-}
-
-// Activations of one neuron over a block: values z[0..kBlock), then nt tangent rows after them.
-// Separate restrict pointers and branch-free forms let these vectorise.
-[[gnu::always_inline]] inline void leaky_block(double* __restrict z, double* __restrict tan, int nt) {
-  for (int t = 0; t < nt; ++t)
-    for (int s = 0; s < kBlock; ++s) tan[t * kBlock + s] *= z[s] >= 0 ? 1.0 : kLeakySlope;
-  for (int s = 0; s < kBlock; ++s) z[s] = std::max(z[s], kLeakySlope * z[s]);  // valid for slope < 1
-}
-
-[[gnu::always_inline]] inline void sigmoid_block(double* __restrict z, double* __restrict tan, int nt) {
-  Eigen::Map<Eigen::Array<double, kBlock, 1>> zv(z);
-  zv = (1.0 + (-zv).exp()).inverse();  // Eigen's vectorised exp
-  for (int t = 0; t < nt; ++t)
-    for (int s = 0; s < kBlock; ++s) tan[t * kBlock + s] *= z[s] * (1.0 - z[s]);
-}
-
-}  // namespace
-
 // Blocks of kBlock states, neuron-major: row k of a block holds neuron k for the kBlock states,
 // then for the tangents of each input, so one weight pass serves values and derivatives.
 ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, double* const* y, double* const* jac) const {
@@ -265,17 +216,11 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, d
       for (int s = nb; s < kBlock; ++s) row[s] = 0.0;
       for (int t = 0; t < nt; ++t) std::fill_n(row + kBlock * (1 + t), kBlock, t == i ? 1.0 : 0.0);
     }
-    for (int j = 0; j < nlayers; ++j) {
-      const int nin = sizes_[j], nout = sizes_[j + 1];
-      layer_block(nout, nin, packed_rows_[j].data(), biases_[j].data(), cur, nxt, ld, ld, kBlock);
-      const bool last = (j == nlayers - 1);
-      for (int k = 0; k < nout; ++k) {
-        double* z = nxt + static_cast<size_t>(k) * ld;
-        if (last) sigmoid_block(z, z + kBlock, nt);
-        else leaky_block(z, z + kBlock, nt);
-      }
-      std::swap(cur, nxt);
-    }
+    double* bufs[2] = {cur, nxt};
+    for (int j = 0; j < nlayers; ++j)
+      forward_layer_block(sizes_[j], sizes_[j + 1], packed_rows_[j].data(), biases_[j].data(), bufs[j % 2],
+                          bufs[(j + 1) % 2], ld, nt, j == nlayers - 1);
+    if (nlayers % 2) std::swap(cur, nxt);
     for (int o = 0; o < nL; ++o) {
       const double* row = cur + static_cast<size_t>(o) * ld;
       const double lo = out_range_[o].min, sp = out_range_[o].span();

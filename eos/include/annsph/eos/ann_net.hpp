@@ -54,6 +54,14 @@ class AnnNet {
   void evaluate_batch(int n, const double* const* x, double* const* y,
                       double* const* jac = nullptr) const;
 
+  // Rows per state of the parameter derivatives (order of parameters()) of the outputs and of
+  // their input Jacobian, in evaluate_batch's units: what a fit needs for residuals built from
+  // values and derivatives (Levenberg-Marquardt, gradients). Q = NL*(1+N1) rows per state s:
+  // row s*Q + o is d y_o/dp, row s*Q + NL + o*N1 + i is d(dy_o/dx_i)/dp. G is row-major,
+  // n*Q x parameter_count(). y and jac as evaluate_batch (both required).
+  int jacobian_rows_per_state() const { return outputs() * (1 + inputs()); }
+  void parameter_jacobian(int n, const double* const* x, double* const* y, double* const* jac, double* G) const;
+
  private:
   void rebuild_packed();
   std::vector<int> sizes_;

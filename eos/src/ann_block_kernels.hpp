@@ -1,0 +1,75 @@
+#pragma once
+// The batched kernels of AnnNet (private to the EOS library): evaluate_batch and
+// parameter_jacobian run the same layer code, so the trainer's fit and the solver's
+// evaluation are the same arithmetic.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "annsph/eos/ann_net.hpp"
+
+namespace annsph::eos::detail {
+
+// A portable build still runs the kernels with AVX2/FMA where the CPU has them: GCC compiles
+// a clone per target and picks one at load time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+#define ANNSPH_MULTIVERSION __attribute__((target_clones("default", "arch=x86-64-v3")))
+#else
+#define ANNSPH_MULTIVERSION
+#endif
+
+constexpr int kBlock = 64;  // batched path: states per block (buffers stay in L1)
+
+// out[k][c] = (c < nbias ? b[k] : 0) + sum_m w[k][m] in[m][c], for cols columns, with
+// neuron-major blocks (row stride ld). Accumulators for kChunk columns are a local array, so
+// they stay in registers across the m loop: one load and one FMA per multiply.
+constexpr int kChunk = 16;
+[[gnu::always_inline]] inline void layer_block(int nout, int nin, const double* __restrict w /*row-major*/, const double* __restrict b,
+                 const double* __restrict in, double* __restrict out, int ld, int cols, int nbias) {
+  for (int k = 0; k < nout; ++k) {
+    const double* wk = w + static_cast<size_t>(k) * nin;
+    for (int c0 = 0; c0 < cols; c0 += kChunk) {
+      double acc[kChunk];
+      const double init = c0 < nbias ? b[k] : 0.0;
+      for (int c = 0; c < kChunk; ++c) acc[c] = init;
+      for (int m = 0; m < nin; ++m) {
+        const double wkm = wk[m];
+        const double* row = in + static_cast<size_t>(m) * ld + c0;
+        for (int c = 0; c < kChunk; ++c) acc[c] += wkm * row[c];
+      }
+      double* o = out + static_cast<size_t>(k) * ld + c0;
+      for (int c = 0; c < kChunk; ++c) o[c] = acc[c];
+    }
+  }
+}
+
+// Activations of one neuron over a block: values z[0..kBlock), then nt tangent rows after them.
+// Separate restrict pointers and branch-free forms let these vectorise.
+[[gnu::always_inline]] inline void leaky_block(double* __restrict z, double* __restrict tan, int nt) {
+  for (int t = 0; t < nt; ++t)
+    for (int s = 0; s < kBlock; ++s) tan[t * kBlock + s] *= z[s] >= 0 ? 1.0 : kLeakySlope;
+  for (int s = 0; s < kBlock; ++s) z[s] = std::max(z[s], kLeakySlope * z[s]);  // valid for slope < 1
+}
+
+[[gnu::always_inline]] inline void sigmoid_block(double* __restrict z, double* __restrict tan, int nt) {
+  Eigen::Map<Eigen::Array<double, kBlock, 1>> zv(z);
+  zv = (1.0 + (-zv).exp()).inverse();  // Eigen's vectorised exp
+  for (int t = 0; t < nt; ++t)
+    for (int s = 0; s < kBlock; ++s) tan[t * kBlock + s] *= z[s] * (1.0 - z[s]);
+}
+
+// One layer over a block: in -> out (both neuron-major, row stride ld, kBlock values then nt
+// tangent rows per neuron), activation applied in place.
+[[gnu::always_inline]] inline void forward_layer_block(int nin, int nout, const double* __restrict w_rows,
+                                                       const double* __restrict b, const double* __restrict in,
+                                                       double* __restrict out, int ld, int nt, bool last) {
+  layer_block(nout, nin, w_rows, b, in, out, ld, ld, kBlock);
+  for (int k = 0; k < nout; ++k) {
+    double* z = out + static_cast<size_t>(k) * ld;
+    if (last) sigmoid_block(z, z + kBlock, nt);
+    else leaky_block(z, z + kBlock, nt);
+  }
+}
+
+}  // namespace annsph::eos::detail
