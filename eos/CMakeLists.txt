@@ -1,6 +1,6 @@
 # annsph_eos: the ANN EOS value type and its file format.
 add_library(annsph_eos STATIC
-  src/ann_net.cpp src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/ann_eos.cpp src/inverse.cpp)
+  src/ann_net.cpp src/ann_net_gradient.cpp src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/ann_eos.cpp src/inverse.cpp src/hugoniot.cpp)
 target_include_directories(annsph_eos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(annsph_eos PUBLIC annsph_common Eigen3::Eigen)
 

@@ -88,11 +88,12 @@ $(EOS): $(DATA) $(TRAIN_CONFIG) $(BIN)/eos-train
 	@$(BIN)/eos-train --data $(DATA) --out $@ --config $(TRAIN_CONFIG) 2>&1 | tee $(@D)/train.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== train FAILED: see $(@D)/train.log"; exit 1; }
 
-# Validation isotherms through eos-query's batch mode: parity data for the report.
-$(CHECK): $(EOS) $(DATA) $(BIN)/eos-query $(ROOT)/pipelines/scripts/eos_check.py
+# Validation isotherms through eos-query's batch mode: parity data for the report; eos-check's
+# thermodynamic figures over the data's domain.
+$(CHECK): $(EOS) $(DATA) $(BIN)/eos-query $(BIN)/eos-check $(ROOT)/pipelines/scripts/eos_check.py
 	@mkdir -p $(@D)
 	@echo "== eos-check: $(EOS) against the validation isotherms -> $(@D)"
-	@$(PYTHON) $(ROOT)/pipelines/scripts/eos_check.py --data $(DATA) --eos $(EOS) --query $(BIN)/eos-query --out $(@D) \
+	@$(PYTHON) $(ROOT)/pipelines/scripts/eos_check.py --data $(DATA) --eos $(EOS) --query $(BIN)/eos-query --check $(BIN)/eos-check --out $(@D) \
 	  2>&1 | tee $(@D)/eos-check.log; test $${PIPESTATUS[0]} -eq 0 || { echo "== eos-check FAILED: see $(@D)/eos-check.log"; exit 1; }
 
 $(RUN)/shots/scenes/.stamp: $(EOS) $(TABLE) $(SOLVER_TEMPLATE) $(ROOT)/pipelines/scripts/make_scenes.py

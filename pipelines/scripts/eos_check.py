@@ -12,6 +12,7 @@ def main():
     ap.add_argument("--eos", required=True)
     ap.add_argument("--query", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--check", help="eos-check executable: thermodynamic figures over the data's domain")
     a = ap.parse_args()
     f = h5py.File(a.data, "r")
     summary = {"definition": "|prediction - target| / (training data range of the output)"}
@@ -54,6 +55,11 @@ def main():
                     o.write(f"{r:.17g},{e:.17g}\n")
         subprocess.run([a.query, "--eos", a.eos, "--in", pts, "--out", os.path.join(a.out, "grid.csv"), "--policy", "warn"],
                        check=True)
+    if a.check:
+        # folds, heat capacity, Grueneisen, K consistency and the Hugoniot (eos-check prints them too)
+        subprocess.run([a.check, "--eos", a.eos, "--data", a.data, "--json", os.path.join(a.out, "thermo.json"),
+                        "--csv-dir", a.out], check=True)
+        summary["thermodynamics"] = json.load(open(os.path.join(a.out, "thermo.json")))
     with open(os.path.join(a.out, "summary.json"), "w") as o:
         json.dump(summary, o, indent=2)
     for name in ("training", "validation"):

@@ -14,6 +14,67 @@ def git_commit(root):
     except OSError:
         return "unknown"
 
+def thermo(a, md):
+    """Thermodynamics section from eos-check's figures (eos-check/thermo.json, domain.csv, hugoniot.csv)."""
+    d = os.path.join(a.run, "eos-check")
+    if not os.path.exists(os.path.join(d, "thermo.json")):
+        return
+    t = json.load(open(os.path.join(d, "thermo.json")))
+    md.append("## Thermodynamics of the EOS\n")
+    md.append("Over %d states of the data's domain (every isotherm point and %d states half-way between neighbouring "
+              "isotherms at the same density), analytic derivatives of the net:\n" % (t["states"], t["midpoints"]))
+    g, k, h = t["grueneisen"], t["k_consistency"], t["hugoniot"]
+    md.append("| figure | value | goal |\n|---|---|---|")
+    md.append("| folds, dP/drho at fixed E <= 0 | %d | 0 |" % t["folds"])
+    md.append("| negative heat capacity, dT/dE at fixed rho <= 0 | %d | 0 |" % t["negative_heat_capacity"])
+    md.append("| Grueneisen (1/rho) dP/dE of the net vs the data's, 95th pct relative difference | %.1f%% (median %.1f%%) | 15%% |" % (
+        100 * g["rel_p95"], 100 * g["rel_median"]))
+    md.append("| K against rho dP/drho at fixed T, 95th pct relative difference | %.2f%% (median %.2f%%) | 3%% |" % (
+        100 * k["rel_p95"], 100 * k["rel_median"]))
+    if h.get("P_at_up_1km_s_Pa") is None:
+        md.append("| Hugoniot | none: %s | |\n" % h.get("error", "no 300 K, P = 0 state"))
+    else:
+      md.append("| Hugoniot P at up = 1 km/s (from rho0 = %.0f kg/m^3, 300 K, P = 0) | %.1f GPa vs %.1f GPa measured (%+.1f%%)%s | 5%% |\n" % (
+        h["rho0_kg_m3"], h["P_at_up_1km_s_Pa"] / 1e9, h["P_at_up_1km_s_experiment_Pa"] / 1e9, 100 * h["rel_diff"],
+        "" if h["in_range"] else ", extrapolated beyond the training box"))
+    dom = os.path.join(d, "domain.csv")
+    if os.path.exists(dom):
+        c = np.genfromtxt(dom, delimiter=",", names=True, skip_header=1)
+        mid = c["midpoint"] > 0
+        fig, axs = plt.subplots(1, 3, figsize=(13, 3.8))
+        lo, hi = np.nanpercentile(c["gamma_data"][mid], [2, 98])
+        for ax, col, title in ((axs[0], "gamma_data", "Grueneisen, data"), (axs[1], "gamma_net", "Grueneisen, net")):
+            sc = ax.scatter(c["rho"][mid], c["E"][mid] / 1e3, c=c[col][mid], s=4, vmin=lo, vmax=hi, cmap="viridis")
+            ax.set_title(title); ax.set_xlabel("density (kg/m$^3$)"); ax.set_ylabel("E (kJ/kg)")
+            fig.colorbar(sc, ax=ax)
+        bad = (c["dP_drho_E"] <= 0) | (c["dT_dE"] <= 0)
+        krel = 100 * np.abs(c["K"] - c["K_T"]) / np.abs(c["K"])
+        sc = axs[2].scatter(c["rho"], c["E"] / 1e3, c=np.minimum(krel, 10), s=3, cmap="magma_r", vmin=0, vmax=10)
+        axs[2].plot(c["rho"][bad], c["E"][bad] / 1e3, "rx", ms=5, label="fold or cv <= 0 (%d)" % bad.sum())
+        axs[2].set_title("|K - rho dP/drho|_T| / K (%)"); axs[2].set_xlabel("density (kg/m$^3$)"); axs[2].legend(fontsize=7)
+        fig.colorbar(sc, ax=axs[2]); fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "thermo_maps.png"), dpi=120); plt.close(fig)
+        md.append("![Grueneisen maps and K consistency](thermo_maps.png)\n")
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        ax.hist(np.minimum(krel, 20), bins=80)
+        ax.set_xlabel("|K - rho dP/drho|_T| / K (%, clipped at 20)"); ax.set_ylabel("states")
+        fig.tight_layout(); fig.savefig(os.path.join(a.out, "k_consistency.png"), dpi=120); plt.close(fig)
+        md.append("![K consistency distribution](k_consistency.png)\n")
+    hug = os.path.join(d, "hugoniot.csv")
+    if os.path.exists(hug):
+        c = np.atleast_1d(np.genfromtxt(hug, delimiter=",", names=True, skip_header=1))
+        if c.size:
+            fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
+            axs[0].plot(c["up"] / 1e3, c["P"] / 1e9, "r-", label="ANN EOS")
+            axs[0].plot(c["up"] / 1e3, c["P_exp"] / 1e9, "k--", label="Us = 3.94 + 1.489 up")
+            axs[0].set_xlabel("particle velocity (km/s)"); axs[0].set_ylabel("P (GPa)"); axs[0].legend(fontsize=8)
+            axs[1].plot(c["up"] / 1e3, c["Us"] / 1e3, "r-", c["up"] / 1e3, c["Us_exp"] / 1e3, "k--")
+            out = c["in_range"] == 0
+            axs[1].plot(c["up"][out] / 1e3, c["Us"][out] / 1e3, "rx", ms=4, label="outside the training box")
+            axs[1].set_xlabel("particle velocity (km/s)"); axs[1].set_ylabel("shock velocity (km/s)"); axs[1].legend(fontsize=8)
+            fig.tight_layout(); fig.savefig(os.path.join(a.out, "hugoniot.png"), dpi=120); plt.close(fig)
+            md.append("![principal Hugoniot](hugoniot.png)\n")
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--run", required=True)
@@ -89,6 +150,7 @@ def main():
             fig.suptitle("parity, %s set" % name); fig.tight_layout()
             fig.savefig(os.path.join(a.out, "parity_%s.png" % name), dpi=120); plt.close(fig)
             md.append("![parity %s](parity_%s.png)\n" % (name, name))
+    thermo(a, md)
     curve = os.path.join(a.run, "eos", "Cu.EOS.ANNp.curve.csv")
     if os.path.exists(curve):
         c = np.genfromtxt(curve, delimiter=",", names=True, skip_header=1)
@@ -99,6 +161,15 @@ def main():
         ax.set_xlabel("wall time (s)"); ax.set_ylabel("error (% of range)"); ax.legend(fontsize=7)
         fig.tight_layout(); fig.savefig(os.path.join(a.out, "learning_curve.png"), dpi=120); plt.close(fig)
         md.append("## Training error against wall time\n\n![learning curve](learning_curve.png)\n")
+        terms = [n for n in c.dtype.names if n.startswith("loss_")]
+        if terms:
+            fig, ax = plt.subplots(figsize=(6, 4))
+            for n in terms:
+                if np.any(c[n] > 0):
+                    ax.semilogy(c["wall_s"], np.maximum(c[n], 1e-16), label=n[5:].replace("_", " "))
+            ax.set_xlabel("wall time (s)"); ax.set_ylabel("loss term (normalised)"); ax.legend(fontsize=7)
+            fig.tight_layout(); fig.savefig(os.path.join(a.out, "learning_curve_terms.png"), dpi=120); plt.close(fig)
+            md.append("Each term of the objective:\n\n![learning curve by term](learning_curve_terms.png)\n")
     shots = os.path.join(a.run, "shots", "results.csv")
     if os.path.exists(shots):
         import csv

@@ -34,7 +34,7 @@ void lbfgs(const Objective& obj, const Batch& train, Eigen::VectorXd p, const Tr
     } catch (const Stop&) {
       return;
     } catch (const std::exception&) {
-      x = mon.best();
+      x = mon.last();
     }
   }
 }

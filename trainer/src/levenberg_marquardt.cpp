@@ -1,4 +1,5 @@
 #include <Eigen/Cholesky>
+#include <vector>
 
 #include "optimizers.hpp"
 
@@ -12,9 +13,18 @@ void levenberg_marquardt(const Objective& obj, const Batch& train, Eigen::Vector
   obj.residuals_and_jacobian(p, train, r, J);
   double cost = r.squaredNorm();
   for (int it = 1;; ++it) {
-    // J^T J (~P x P, P ~ 900 for the article's net) as a symmetric rank update: half a GEMM
+    // J^T J (~P x P, P ~ 900 for the article's net) as a symmetric rank update: half a GEMM,
+    // over the rows that are live (inactive one-sided penalties are rows of zeros)
+    std::vector<Eigen::Index> live;
+    for (Eigen::Index k = 0; k < J.rows(); ++k)
+      if (r[k] != 0 || J.row(k).squaredNorm() > 0) live.push_back(k);
     JtJ.setZero(J.cols(), J.cols());
-    JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+    if (static_cast<Eigen::Index>(live.size()) < J.rows()) {
+      const Eigen::MatrixXd Jl = J(live, Eigen::all);
+      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(Jl.transpose());
+    } else {
+      JtJ.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+    }
     JtJ.triangularView<Eigen::StrictlyUpper>() = JtJ.transpose();
     g.noalias() = J.transpose() * r;
     // Marquardt's scaling, floored so that parameters of idle neurons (zero curvature) are

@@ -1,37 +1,62 @@
 #pragma once
-// The fitting objective in normalised units and its derivatives by backpropagation over the
-// whole batch as matrix products (Eigen). Parameter order is AnnNet::parameters(): per layer,
-// weights row-major then biases, so a vector from here drops straight into the EOS net.
+// The fitting objective in normalised units: the value misfit at the data points plus the
+// thermodynamic terms (model.md §7 and the trainer README): consistency of the K output with
+// rho (dP/drho)_T of the net's own P, one-sided stability penalties on dP/drho|_E and dT/dE|_rho,
+// and the net's Grueneisen parameter (1/rho) dP/dE|_rho against the data's. Every term is a
+// set of residuals, loss = |r|^2; values and input derivatives come from the EOS library's
+// batched evaluation and their parameter Jacobian from AnnNet::parameter_jacobian, so the fit
+// runs the very arithmetic the solver evaluates. Parameter order is AnnNet::parameters().
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
+#include "annsph/eos/ann_net.hpp"
 #include "train_data.hpp"
 
 namespace annsph::trainer {
 
+enum Term { kValues = 0, kKConsistency, kStability, kGrueneisen, kTermCount };
+const char* term_name(int t);
+
+// Where and with what weight the thermodynamic terms act. Points are normalised like Batch::X.
+struct PhysicsSpec {
+  double w_k = 0, w_stability = 0, w_grueneisen = 0;
+  Eigen::MatrixXd collocation;     // 2 x m: K consistency and stability act here and at the data
+  Eigen::MatrixXd gamma_points;    // 2 x g
+  Eigen::VectorXd gamma_target;    // g, dimensionless
+  // physical scales (the normaliser's ranges: inputs unpadded, outputs padded as in the file)
+  std::vector<eos::Range> in, out;
+  double k_scale = 1;              // Pa: the stability margin is a fraction of it
+};
+
+// Margins of the one-sided penalties: rho dP/drho|_E >= kStabilityMargin * k_scale and
+// dT/dE|_rho (normalised) >= kStabilityMargin, so a fitted net keeps a little room.
+inline constexpr double kStabilityMargin = 0.01;
+
 class Objective {
  public:
-  Objective(std::vector<int> sizes, Eigen::VectorXd output_weights);
+  Objective(std::vector<int> sizes, Eigen::VectorXd output_weights, PhysicsSpec physics = {});
   int parameter_count() const { return nparams_; }
   const std::vector<int>& sizes() const { return sizes_; }
+  const PhysicsSpec& physics() const { return phys_; }
 
   Eigen::MatrixXd predict(const Eigen::VectorXd& p, const Eigen::MatrixXd& X) const;  // NL x n
-  // loss = (1/n) sum_s sum_o w_o (z_os - y_os)^2
+  // loss = (1/n) sum_s sum_o w_o (z_os - y_os)^2 + the physics terms
   double loss(const Eigen::VectorXd& p, const Batch& b) const;
+  std::array<double, kTermCount> term_losses(const Eigen::VectorXd& p, const Batch& b) const;
   double loss_and_gradient(const Eigen::VectorXd& p, const Batch& b, Eigen::VectorXd& grad) const;
-  // Residuals r_(o,s) = sqrt(w_o / n) (z_os - y_os), ordered o-major, and their Jacobian (NL*n x P):
-  // loss = |r|^2.
+  // Residuals (loss = |r|^2) and their exact parameter Jacobian.
   void residuals_and_jacobian(const Eigen::VectorXd& p, const Batch& b, Eigen::VectorXd& r,
                               Eigen::MatrixXd& J) const;
+  void residuals(const Eigen::VectorXd& p, const Batch& b, Eigen::VectorXd& r,
+                 std::vector<int>* term = nullptr) const;
 
  private:
-  struct Forward {
-    std::vector<Eigen::MatrixXd> A, Z;  // A[0] = X; Z[l] pre-activation of layer l+1
-  };
-  Forward forward(const Eigen::VectorXd& p, const Eigen::MatrixXd& X) const;
+  void assemble(const Eigen::VectorXd& p, const Batch& b, Eigen::VectorXd& r, Eigen::MatrixXd* J,
+                std::vector<int>* term) const;
   std::vector<int> sizes_;
   Eigen::VectorXd w_;
-  std::vector<int> offset_;  // start of each layer's block in p
+  PhysicsSpec phys_;
   int nparams_ = 0;
 };
 

@@ -9,7 +9,7 @@ TrainConfig train_config_from_json(const nlohmann::json& j, const std::string& n
   const JsonReader r(j, name);
   r.reject_unknown({"description", "architecture", "optimizer", "seed", "restarts", "heldout_fraction",
                     "output_padding", "output_weights", "max_iterations", "max_seconds", "patience",
-                    "target_mean_error", "adam", "lm"});
+                    "target_mean_error", "adam", "lm", "heldout_temperatures_K", "physics", "collocation"});
   TrainConfig c;
   if (r.has("architecture")) {
     const auto v = r.numbers("architecture");
@@ -26,6 +26,28 @@ TrainConfig train_config_from_json(const nlohmann::json& j, const std::string& n
   c.seed = static_cast<std::uint64_t>(r.integer("seed", 0, 2000000000, static_cast<long>(c.seed)));
   c.restarts = static_cast<int>(r.integer("restarts", 1, 1000, c.restarts));
   c.heldout_fraction = r.in_range("heldout_fraction", 0.0, 0.5, c.heldout_fraction);
+  c.heldout_temperatures_K = r.numbers("heldout_temperatures_K", c.heldout_temperatures_K);
+  for (double t : c.heldout_temperatures_K)
+    if (!(t > 0)) r.fail("heldout_temperatures_K", "positive temperatures [K]");
+  if (auto ph = r.optional_child("physics")) {
+    ph->reject_unknown({"k_consistency", "stability", "grueneisen", "warmup_iterations"});
+    c.physics_warmup_iterations =
+        static_cast<int>(ph->integer("warmup_iterations", 0, 100000000, c.physics_warmup_iterations));
+    // weights: finite and >= 0 (JSON has no NaN; a string "NaN" is not a number and is refused too)
+    c.physics.k_given = ph->has("k_consistency");
+    c.physics.stability_given = ph->has("stability");
+    c.physics.grueneisen_given = ph->has("grueneisen");
+    c.physics.k_consistency = ph->in_range("k_consistency", 0.0, 1e6, c.physics.k_consistency);
+    c.physics.stability = ph->in_range("stability", 0.0, 1e6, c.physics.stability);
+    c.physics.grueneisen = ph->in_range("grueneisen", 0.0, 1e6, c.physics.grueneisen);
+  }
+  if (auto co = r.optional_child("collocation")) {
+    co->reject_unknown({"fractions", "per_gap"});
+    c.collocation_fractions = co->numbers("fractions", c.collocation_fractions);
+    for (double f : c.collocation_fractions)
+      if (!(f > 0 && f < 1)) co->fail("fractions", "fractions strictly between 0 (colder isotherm) and 1 (hotter)");
+    c.collocation_per_gap = static_cast<int>(co->integer("per_gap", 0, 100000, c.collocation_per_gap));
+  }
   c.output_padding = r.in_range("output_padding", 0.0, 1.0, c.output_padding);
   c.output_weights = r.numbers("output_weights", c.output_weights);
   if (c.output_weights.size() != 3) r.fail("output_weights", "three weights (P, T, K)");

@@ -10,14 +10,54 @@
 
 namespace annsph::trainer {
 
-TrainResult train_eos(const TrainConfig& cfg, const RawSet& data, const RawSet& validation,
+namespace {
+RawSet concat(const RawSet& a, const RawSet& b) {
+  RawSet d = a;
+  for (auto [dst, src] : {std::pair{&d.rho, &b.rho}, {&d.E, &b.E}, {&d.P, &b.P}, {&d.T, &b.T}, {&d.K, &b.K}})
+    dst->insert(dst->end(), src->begin(), src->end());
+  return d;
+}
+Eigen::MatrixXd normalised_points(const DomainPoints& d, const Normaliser& nz) {
+  Eigen::MatrixXd X(2, d.size());
+  for (long s = 0; s < d.size(); ++s) {
+    X(0, s) = (d.rho[s] - nz.in[0].min) / nz.in[0].span();
+    X(1, s) = (d.E[s] - nz.in[1].min) / nz.in[1].span();
+  }
+  return X;
+}
+}  // namespace
+
+PhysicsSpec physics_spec(const TrainingData& data, const Normaliser& nz) {
+  PhysicsSpec ps;
+  ps.w_k = data.physics.k_consistency;
+  ps.w_stability = data.physics.stability;
+  ps.w_grueneisen = data.physics.grueneisen;
+  ps.collocation = normalised_points(data.collocation, nz);
+  ps.gamma_points = normalised_points(data.gamma, nz);
+  ps.gamma_target = Eigen::Map<const Eigen::VectorXd>(data.gamma.gamma.data(), data.gamma.size());
+  ps.in = nz.in;
+  ps.out = nz.out;
+  ps.k_scale = nz.out_data[2].span();
+  return ps;
+}
+
+TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
                       const std::function<void(const CurveRow&)>& on_row) {
-  const Normaliser nz = Normaliser::from_data(data, cfg.output_padding);
-  const Batch all = normalise(data, nz);
+  // the file's ranges cover the held-out isotherms too: they lie inside the training domain
+  const Normaliser nz = Normaliser::from_data(concat(data.train, data.heldout), cfg.output_padding);
   Batch train, held;
-  split(all, cfg.heldout_fraction, cfg.seed, train, held);
-  const Batch val = validation.size() ? normalise(validation, nz) : Batch{};
-  const Objective obj(cfg.architecture, Eigen::Map<const Eigen::VectorXd>(cfg.output_weights.data(), 3));
+  if (data.heldout_by_isotherm) {
+    train = normalise(data.train, nz);
+    held = normalise(data.heldout, nz);
+  } else {
+    split(normalise(data.train, nz), cfg.heldout_fraction, cfg.seed, train, held);
+  }
+  const Batch val = data.test.size() ? normalise(data.test, nz) : Batch{};
+  const Objective obj(cfg.architecture, Eigen::Map<const Eigen::VectorXd>(cfg.output_weights.data(), 3),
+                      physics_spec(data, nz));
+  PhysicsSpec none = obj.physics();
+  none.w_k = none.w_stability = none.w_grueneisen = 0;
+  const Objective values_only(cfg.architecture, Eigen::Map<const Eigen::VectorXd>(cfg.output_weights.data(), 3), none);
   if (train.n() < obj.parameter_count())
     throw InputError("training set: " + std::to_string(train.n()) + " training pairs for " +
                      std::to_string(obj.parameter_count()) + " parameters; need at least as many pairs as parameters");
@@ -31,11 +71,24 @@ TrainResult train_eos(const TrainConfig& cfg, const RawSet& data, const RawSet& 
     Eigen::VectorXd p0 = init.parameters();
     const int nout = cfg.architecture.back(), nlast = cfg.architecture[cfg.architecture.size() - 2];
     p0.segment(p0.size() - nout - nout * nlast, nout * nlast) *= 0.1;
-    if (cfg.optimizer == "lm") levenberg_marquardt(obj, train, p0, cfg, mon);
-    else if (cfg.optimizer == "lbfgs") lbfgs(obj, train, p0, cfg, mon);
-    else adam(obj, train, p0, cfg, cfg.seed + 7 * r, mon);
+    const bool physics = obj.physics().w_k > 0 || obj.physics().w_stability > 0 || obj.physics().w_grueneisen > 0;
+    auto run = [&](const Objective& o, const Eigen::VectorXd& p) {
+      if (cfg.optimizer == "lm") levenberg_marquardt(o, train, p, cfg, mon);
+      else if (cfg.optimizer == "lbfgs") lbfgs(o, train, p, cfg, mon);
+      else adam(o, train, p, cfg, cfg.seed + 7 * r, mon);
+    };
+    if (physics && cfg.physics_warmup_iterations > 0) {
+      // Values first: from a random net the derivative terms alone pull it into a flat, useless
+      // minimum (T constant in E satisfies little but stalls the fit); then everything.
+      mon.start_phase(false, cfg.physics_warmup_iterations, 0.3 * cfg.max_seconds);  // leave the physics most of the time
+      run(values_only, p0);
+      mon.start_phase(true, cfg.max_iterations);
+      run(obj, mon.last());
+    } else {
+      run(obj, p0);
+    }
   }
-  TrainResult res{eos::AnnNet::zeros(cfg.architecture), nz, {}, {}, {}, validation.size() > 0, mon.curve(),
+  TrainResult res{eos::AnnNet::zeros(cfg.architecture), nz, {}, {}, {}, data.test.size() > 0, mon.curve(),
                   mon.elapsed_s(), train.n(), held.n(), val.n()};
   res.net.set_ranges(nz.in, nz.out);
   res.net.set_parameters(mon.best());
@@ -49,7 +102,9 @@ void write_learning_curve(const std::string& path, const std::vector<CurveRow>& 
   write_text_atomically(path, [&](std::ostream& o) {
     o << "# eos-train learning curve. wall_s in seconds; errors are |prediction - target| / (data range of "
          "that output), dimensionless; loss is the normalised mean squared error\n";
+    o << "# loss_<term>: that term's share of the loss (objective.hpp), dimensionless\n";
     o << "wall_s,restart,iteration,loss";
+    for (int t = 0; t < kTermCount; ++t) o << ",loss_" << term_name(t);
     for (const char* set : {"train", "heldout", "validation"})
       for (const char* q : {"P", "T", "K"}) o << "," << set << "_mean_" << q << "," << set << "_max_" << q;
     o << "\n";
@@ -57,6 +112,10 @@ void write_learning_curve(const std::string& path, const std::vector<CurveRow>& 
     for (const CurveRow& r : curve) {
       std::snprintf(buf, sizeof buf, "%.3f,%d,%d,%.6e", r.wall_s, r.restart, r.iteration, r.loss);
       o << buf;
+      for (int t = 0; t < kTermCount; ++t) {
+        std::snprintf(buf, sizeof buf, ",%.6e", r.terms[t]);
+        o << buf;
+      }
       for (const Errors* e : {&r.train, &r.heldout, &r.validation})
         for (int q = 0; q < 3; ++q) {
           std::snprintf(buf, sizeof buf, ",%.6e,%.6e", e->mean[q], e->max[q]);

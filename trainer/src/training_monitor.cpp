@@ -31,17 +31,30 @@ double TrainingMonitor::elapsed_s() const {
 
 void TrainingMonitor::start_restart(int restart) {
   restart_ = restart;
+  restart_t0_ = std::chrono::steady_clock::now();
+  offset_ = last_iteration_ = 0;
+  start_phase(true, cfg_.max_iterations);
+}
+
+void TrainingMonitor::start_phase(bool eligible, int max_iterations, double max_seconds) {
+  eligible_ = eligible;
+  phase_max_s_ = max_seconds;
+  phase_t0_ = std::chrono::steady_clock::now();
+  phase_max_ = max_iterations;
+  offset_ = last_iteration_;
   since_best_ = 0;
   restart_best_ = 1e300;
-  restart_t0_ = std::chrono::steady_clock::now();
 }
 
 double TrainingMonitor::score(const CurveRow& r) const {
   return heldout_.n() > 0 ? r.heldout.mean_all() : r.train.mean_all();
 }
 
-bool TrainingMonitor::record(int iteration, double loss, const Eigen::VectorXd& p) {
-  CurveRow row{elapsed_s(), restart_, iteration, loss, relative_errors(obj_, p, train_, nz_),
+bool TrainingMonitor::record(int phase_iteration, double loss, const Eigen::VectorXd& p) {
+  const int iteration = offset_ + phase_iteration;
+  last_iteration_ = iteration;
+  last_p_ = p;
+  CurveRow row{elapsed_s(), restart_, iteration, loss, obj_.term_losses(p, train_), relative_errors(obj_, p, train_, nz_),
                relative_errors(obj_, p, heldout_, nz_), relative_errors(obj_, p, validation_, nz_)};
   curve_.push_back(row);
   if (on_row_) on_row_(row);
@@ -52,12 +65,13 @@ bool TrainingMonitor::record(int iteration, double loss, const Eigen::VectorXd& 
   } else {
     ++since_best_;
   }
-  if (s < best_score_) {
+  if (eligible_ && s < best_score_) {
     best_score_ = s;
     best_p_ = p;
   }
   const double restart_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - restart_t0_).count();
-  return iteration >= cfg_.max_iterations || restart_s >= cfg_.max_seconds || since_best_ >= cfg_.patience ||
+  const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_t0_).count();
+  return phase_iteration >= phase_max_ || phase_s >= phase_max_s_ || restart_s >= cfg_.max_seconds || since_best_ >= cfg_.patience ||
          (cfg_.target_mean_error > 0 && s <= cfg_.target_mean_error) || !std::isfinite(loss);
 }
 

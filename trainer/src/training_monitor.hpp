@@ -3,6 +3,7 @@
 // (mean and max of |prediction - target| / target data range), the learning curve, the best
 // parameters on the held-out split, and when to stop (iterations, time, patience, target).
 #include <Eigen/Core>
+#include <array>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -27,6 +28,7 @@ struct CurveRow {
   double wall_s;
   int restart, iteration;
   double loss;
+  std::array<double, kTermCount> terms;  // the loss by term of the objective
   Errors train, heldout, validation;
 };
 
@@ -35,6 +37,10 @@ class TrainingMonitor {
   TrainingMonitor(const Objective& obj, const Normaliser& nz, const Batch& train, const Batch& heldout,
                   const Batch& validation, const TrainConfig& cfg, std::function<void(const CurveRow&)> on_row);
   void start_restart(int restart);
+  // A phase of a restart: its own iteration budget (counted on in the curve) and patience; only
+  // nets of an eligible phase can become the best (a values-only warm-up is not eligible).
+  void start_phase(bool eligible, int max_iterations, double max_seconds = 1e300);
+  const Eigen::VectorXd& last() const { return last_p_; }
   // Records one iteration; returns true when training should stop.
   bool record(int iteration, double loss, const Eigen::VectorXd& p);
   const Eigen::VectorXd& best() const { return best_p_; }
@@ -50,7 +56,11 @@ class TrainingMonitor {
   const TrainConfig& cfg_;
   std::function<void(const CurveRow&)> on_row_;
   std::chrono::steady_clock::time_point t0_, restart_t0_;
-  int restart_ = 0, since_best_ = 0;
+  int restart_ = 0, since_best_ = 0, offset_ = 0, last_iteration_ = 0, phase_max_ = 0;
+  bool eligible_ = true;
+  double phase_max_s_ = 1e300;
+  std::chrono::steady_clock::time_point phase_t0_;
+  Eigen::VectorXd last_p_;
   double restart_best_ = 1e300, best_score_ = 1e300;
   Eigen::VectorXd best_p_;
   std::vector<CurveRow> curve_;

@@ -1,6 +1,7 @@
 // eos-train: fits the ANN EOS to the md stage's training set and exports Cu.EOS.ANNp + sidecar.
 //   eos-train --data DATA.h5 --out Cu.EOS.ANNp [--config TRAIN.json] [--curve CURVE.csv]
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 
 #include "annsph/common/error.hpp"
@@ -35,9 +36,22 @@ int main(int argc, char** argv) {
   try {
     const TrainConfig cfg = config.empty() ? train_config_from_json(nlohmann::json::object(), "(defaults)")
                                            : load_train_config(config);
-    const RawSet d = read_raw_set(data, "/dataset", true);
-    const RawSet v = read_raw_set(data, "/validation/dataset", false);
-    std::printf("eos-train: %ld pairs (%ld validation), net", d.size(), v.size());
+    const TrainingData td = load_training_data(data, cfg);
+    for (const auto& w : td.warnings) std::fprintf(stderr, "eos-train: warning: %s\n", w.c_str());
+    auto temps = [](const std::vector<double>& t) {
+      std::string s;
+      for (double x : t) s += (s.empty() ? "" : ", ") + std::to_string(static_cast<long>(std::lround(x)));
+      return s.empty() ? std::string("-") : s + " K";
+    };
+    std::printf("eos-train: %ld training pairs (isotherms %s), %ld held-out (%s), %ld test (%s)\n", td.train.size(),
+                temps(td.train_T).c_str(), td.heldout.size(),
+                td.heldout_by_isotherm ? ("isotherms " + temps(td.heldout_T)).c_str() : "random points",
+                td.test.size(), temps(td.test_T).c_str());
+    std::printf("eos-train: physics weights: K consistency %g, stability %g, Grueneisen %g (%ld collocation states, "
+                "%ld Grueneisen targets from %s)\n",
+                td.physics.k_consistency, td.physics.stability, td.physics.grueneisen, td.collocation.size(),
+                td.gamma.size(), td.gamma_source.empty() ? "-" : td.gamma_source.c_str());
+    std::printf("eos-train: net");
     for (int s : cfg.architecture) std::printf(" %d", s);
     std::printf(", optimiser %s, %d restart(s)\n", cfg.optimizer.c_str(), cfg.restarts);
     double last_print = -1e9;
@@ -46,14 +60,15 @@ int main(int argc, char** argv) {
       last_print = r.wall_s;
       const double frac = static_cast<double>(r.iteration) / cfg.max_iterations;
       std::printf("eos-train: restart %d iter %5d  loss %.3e  train %.3f%% / %.2f%%  held-out %.3f%% / %.2f%%  "
-                  "(mean / max)  %.0f s, ETA <= %.0f s\n",
+                  "(mean / max)  terms v/K/s/G %.1e %.1e %.1e %.1e  %.0f s, ETA <= %.0f s\n",
                   r.restart, r.iteration, r.loss, 100 * r.train.mean_all(), 100 * r.train.max_all(),
-                  100 * r.heldout.mean_all(), 100 * r.heldout.max_all(), r.wall_s,
+                  100 * r.heldout.mean_all(), 100 * r.heldout.max_all(), r.terms[0], r.terms[1], r.terms[2], r.terms[3],
+                  r.wall_s,
                   std::min(cfg.max_seconds, frac > 0 ? r.wall_s / frac * (1 - frac) : cfg.max_seconds) +
                       (cfg.restarts - 1 - r.restart) * cfg.max_seconds);
       std::fflush(stdout);
     };
-    const TrainResult res = train_eos(cfg, d, v, on_row);
+    const TrainResult res = train_eos(cfg, td, on_row);
 
     eos::write_annp_file(out, res.net);
     eos::Sidecar sc;
@@ -61,8 +76,15 @@ int main(int argc, char** argv) {
     sc.E_training = res.normaliser.in[1];
     sc.errors = {{"definition", "|prediction - target| / (data range of the output)"},
                  {"train", errors_json(res.train)},
-                 {"heldout", errors_json(res.heldout)}};
-    if (res.has_validation) sc.errors["validation"] = errors_json(res.validation);
+                 {"heldout", errors_json(res.heldout)},
+                 {"heldout_temperatures_K", td.heldout_T},
+                 {"heldout_by", td.heldout_by_isotherm ? "whole isotherms" : "random points"}};
+    if (res.has_validation) {
+      // the validation isotherms take no part in any choice: they are the test error
+      sc.errors["validation"] = errors_json(res.validation);
+      sc.errors["test"] = errors_json(res.validation);
+      sc.errors["test_temperatures_K"] = td.test_T;
+    }
     sc.provenance = provenance_record("eos-train");
     sc.provenance["data_file"] = data;
     sc.provenance["data_sha256"] = sha256_file(data);
@@ -73,15 +95,19 @@ int main(int argc, char** argv) {
     sc.provenance["wall_s"] = res.wall_s;
     sc.provenance["learning_curve"] = curve;
     sc.provenance["output_padding"] = cfg.output_padding;
+    sc.provenance["physics"] = {{"k_consistency", td.physics.k_consistency}, {"stability", td.physics.stability},
+                                {"grueneisen", td.physics.grueneisen}, {"collocation_states", td.collocation.size()},
+                                {"grueneisen_targets", td.gamma.size()}, {"grueneisen_source", td.gamma_source},
+                                {"warnings", td.warnings}};
     eos::write_sidecar(out, sc);
     write_learning_curve(curve, res.curve);
 
     std::printf("eos-train: wrote %s (+ .json sidecar, learning curve %s) in %.1f s\n", out.c_str(), curve.c_str(), res.wall_s);
     const char* q[3] = {"P", "T", "K"};
     for (int o = 0; o < 3; ++o)
-      std::printf("eos-train: %s  train %.3f%% / %.2f%%   held-out %.3f%% / %.2f%%   validation %.3f%% / %.2f%%\n", q[o],
+      std::printf("eos-train: %s  train %.3f%% / %.2f%%   held-out %.3f%% / %.2f%%   test (%s) %.3f%% / %.2f%%\n", q[o],
                   100 * res.train.mean[o], 100 * res.train.max[o], 100 * res.heldout.mean[o], 100 * res.heldout.max[o],
-                  100 * res.validation.mean[o], 100 * res.validation.max[o]);
+                  temps(td.test_T).c_str(), 100 * res.validation.mean[o], 100 * res.validation.max[o]);
     return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "eos-train: error: %s\n", e.what());
