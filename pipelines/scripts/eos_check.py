@@ -12,6 +12,7 @@ def main():
     ap.add_argument("--eos", required=True)
     ap.add_argument("--query", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--check", help="eos-check executable: thermodynamic figures over the data's domain")
     a = ap.parse_args()
     f = h5py.File(a.data, "r")
     summary = {"definition": "|prediction - target| / (training data range of the output)"}
@@ -59,6 +60,11 @@ def main():
     r = subprocess.run([a.query, "--eos", a.eos, "--table", table, "--shape", "65x65", "--check-table", table,
                         "--policy", "warn"], check=True, capture_output=True, text=True)
     summary["table_check"] = json.loads(r.stdout)
+    if a.check:
+        # folds, heat capacity, Grueneisen, K consistency and the Hugoniot (eos-check prints them too)
+        subprocess.run([a.check, "--eos", a.eos, "--data", a.data, "--json", os.path.join(a.out, "thermo.json"),
+                        "--csv-dir", a.out], check=True)
+        summary["thermodynamics"] = json.load(open(os.path.join(a.out, "thermo.json")))
     with open(os.path.join(a.out, "summary.json"), "w") as o:
         json.dump(summary, o, indent=2)
     for name in ("training", "validation"):
