@@ -144,7 +144,7 @@ void AnnNet::rebuild_packed() {
   }
 }
 
-// Eq. (25) layer by layer; derivatives by forward propagation of one tangent per input
+// model.md eq. (25) layer by layer; derivatives by forward propagation of one tangent per input
 // (for two inputs this is cheaper than one reverse sweep per output and gives the same values).
 ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* jac) const {
   const int n1 = inputs(), nL = outputs(), W = max_width_;
@@ -158,7 +158,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* ja
     tcur = nxt + W;
     tnxt = tcur + W * n1;
   }
-  for (int i = 0; i < n1; ++i) cur[i] = (x[i] - in_range_[i].min) / in_range_[i].span();  // eq. (26)
+  for (int i = 0; i < n1; ++i) cur[i] = (x[i] - in_range_[i].min) / in_range_[i].span();  // model.md §7.2
   const int nt = jac ? n1 : 0;
   for (int i = 0; i < nt; ++i)
     for (int m = 0; m < n1; ++m) tcur[i * W + m] = (i == m) ? 1.0 : 0.0;
@@ -190,7 +190,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* ja
     std::swap(tcur, tnxt);
   }
   for (int o = 0; o < nL; ++o) {
-    y[o] = out_range_[o].min + cur[o] * out_range_[o].span();  // eq. (27)
+    y[o] = out_range_[o].min + cur[o] * out_range_[o].span();  // model.md §7.2
     for (int i = 0; i < nt; ++i) jac[o * n1 + i] = tcur[i * W + o] * out_range_[o].span() / in_range_[i].span();
   }
 }
@@ -212,7 +212,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, d
     for (int i = 0; i < n1; ++i) {
       double* row = cur + static_cast<size_t>(i) * ld;
       const double lo = in_range_[i].min, inv = 1.0 / in_range_[i].span();
-      for (int s = 0; s < nb; ++s) row[s] = (x[i][start + s] - lo) * inv;  // eq. (26)
+      for (int s = 0; s < nb; ++s) row[s] = (x[i][start + s] - lo) * inv;  // model.md §7.2
       for (int s = nb; s < kBlock; ++s) row[s] = 0.0;
       for (int t = 0; t < nt; ++t) std::fill_n(row + kBlock * (1 + t), kBlock, t == i ? 1.0 : 0.0);
     }
@@ -224,7 +224,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, d
     for (int o = 0; o < nL; ++o) {
       const double* row = cur + static_cast<size_t>(o) * ld;
       const double lo = out_range_[o].min, sp = out_range_[o].span();
-      for (int s = 0; s < nb; ++s) y[o][start + s] = lo + row[s] * sp;  // eq. (27)
+      for (int s = 0; s < nb; ++s) y[o][start + s] = lo + row[s] * sp;  // model.md §7.2
       for (int i = 0; i < nt; ++i) {
         const double f = sp / in_range_[i].span();
         for (int s = 0; s < nb; ++s) jac[o * n1 + i][start + s] = row[kBlock * (1 + i) + s] * f;

@@ -30,7 +30,7 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
     for (int i = 0; i < n1; ++i) {
       double* row = in0 + static_cast<size_t>(i) * ld;
       const double lo = in_range_[i].min, inv = 1.0 / in_range_[i].span();
-      for (int s = 0; s < nb; ++s) row[s] = (x[i][start + s] - lo) * inv;  // eq. (26)
+      for (int s = 0; s < nb; ++s) row[s] = (x[i][start + s] - lo) * inv;  // model.md §7.2
       for (int s = nb; s < kBlock; ++s) row[s] = 0.0;
       for (int t = 0; t < nt; ++t) std::fill_n(row + kBlock * (1 + t), kBlock, t == i ? 1.0 : 0.0);
     }
@@ -41,7 +41,7 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
     for (int o = 0; o < nL; ++o) {
       const double* row = out + static_cast<size_t>(o) * ld;
       const double lo = out_range_[o].min, sp = out_range_[o].span();
-      for (int s = 0; s < nb; ++s) y[o][start + s] = lo + row[s] * sp;  // eq. (27)
+      for (int s = 0; s < nb; ++s) y[o][start + s] = lo + row[s] * sp;  // model.md §7.2
       for (int i = 0; i < nt; ++i) {
         const double f = sp / in_range_[i].span();
         for (int s = 0; s < nb; ++s) jac[o * n1 + i][start + s] = row[kBlock * (1 + i) + s] * f;

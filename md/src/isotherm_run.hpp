@@ -1,5 +1,5 @@
 #pragma once
-// One LAMMPS run of the protocol of MODEL.md section 8: the static 0 K reference, and one
+// One LAMMPS run of the protocol of model.md §8: the static 0 K reference, and one
 // isothermal branch (compression or tension) at one temperature. SI in and out.
 #include <mpi.h>
 

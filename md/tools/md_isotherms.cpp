@@ -1,4 +1,4 @@
-// md-isotherms: runs the isotherms of MODEL.md section 8 through LAMMPS and writes the HDF5
+// md-isotherms: runs the isotherms of model.md §8 through LAMMPS and writes the HDF5
 // training set. Under mpirun, independent runs are spread over groups of `ranks_per_run` ranks.
 //   md-isotherms --config CONFIG.json --out DATA.h5 [--force]
 // Each finished run is kept at once in DATA.h5.parts/; running again resumes.

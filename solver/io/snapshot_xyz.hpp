@@ -1,7 +1,7 @@
 #pragma once
 // Extended XYZ snapshots (OVITO reads them directly) with only the requested fields.
-// Positions in m, velocity m/s, von Mises stress Pa (article eq. 39), plastic strain von Mises
-// equivalent (eq. 40), temperature K, density kg/m^3, pressure Pa.
+// Positions in m, velocity m/s, von Mises stress Pa (model.md eq. (39)), plastic strain von Mises
+// equivalent (model.md eq. (40)), temperature K, density kg/m^3, pressure Pa.
 #include <string>
 #include <vector>
 

@@ -1,11 +1,11 @@
 #pragma once
-// Hooke's law for the deviator (MODEL.md 7) with G from the EOS bulk modulus (8): no plasticity.
+// Hooke's law for the deviator (model.md eq. (7)) with G from the EOS bulk modulus (8): no plasticity.
 #include "material.hpp"
 
 namespace annsph::material {
 
 struct ElasticParams {
-  double poisson = 0.34;  // G from K (MODEL.md 8)
+  double poisson = 0.34;  // G from K (model.md eq. (8))
   double fixed_G = 0;     // Pa; > 0: this shear modulus instead
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // A material advances the deviatoric state of every particle over one step: total strain
-// (MODEL.md 5), plastic strain (9, 10), stress deviator (7), and the plastic heating rate
+// (model.md eq. (5)), plastic strain (9, 10), stress deviator (7), and the plastic heating rate
 // that enters the energy equation (36). One class per model, one pair of files each.
 #include <cstdint>
 #include <memory>

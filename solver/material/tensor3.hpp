@@ -19,12 +19,12 @@ inline void matmul(const Real* a, const Real* b, Real* c) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
 }
-// von Mises equivalent stress of a deviator (MODEL.md / article eq. 39)
+// von Mises equivalent stress of a deviator (model.md eq. (39))
 inline double von_mises(const double* S) { return std::sqrt(1.5 * ddot(S, S)); }
-// von Mises equivalent plastic strain (article eq. 40)
+// von Mises equivalent plastic strain (model.md eq. (40))
 inline double von_mises_strain(const double* w) { return std::sqrt(2.0 / 3.0 * ddot(w, w)); }
 
-// Rate of a co-rotated symmetric tensor: A Rdot + Rdot^T A, with Rdot = (L - L^T)/2 (MODEL.md 5, 9).
+// Rate of a co-rotated symmetric tensor: A Rdot + Rdot^T A, with Rdot = (L - L^T)/2 (model.md eqs. (5), (9)).
 template <class Real>
 inline void corotation_rate(const Real* A, const Real* L, Real* out) {
   Real R[9], RT[9];

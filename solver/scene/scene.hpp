@@ -16,13 +16,13 @@ namespace annsph::scene {
 
 struct Scene {
   double length = 0.040, diameter = 0.008;  // m
-  double spacing = 4e-4;                    // m, BCC lattice period = smoothing length (MODEL.md 6)
+  double spacing = 4e-4;                    // m, BCC lattice period = smoothing length (model.md §6.1)
   double impact_velocity = 92.6;            // m/s, towards the anvil (-z)
   double T0 = 300;                          // K
   material::MaterialConfig material;       // /material (material/material_config.hpp)
   material::EosConfig eos;                 // /eos (material/eos/eos_config.hpp)
   run::IntegratorKind integrator = run::IntegratorKind::euler;  // the article's (run/integrators/)
-  double cfl = 0.01;                        // dt = cfl min h / c (MODEL.md 38)
+  double cfl = 0.01;                        // dt = cfl min h / c (model.md eq. (38))
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
   double skin_fraction = 0.2;               // neighbour-list skin, fraction of h

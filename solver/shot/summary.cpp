@@ -25,7 +25,7 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
       {"final_diameter_mm", Df * 1e3},
       {"initial_length_mm", sc.length * 1e3},
       {"initial_diameter_mm", sc.diameter * 1e3},
-      {"radial_strain", 0.5 * ((Df / sc.diameter) * (Df / sc.diameter) - 1)},  // article eq. (41)
+      {"radial_strain", 0.5 * ((Df / sc.diameter) * (Df / sc.diameter) - 1)},  // model.md eq. (41)
       {"final_face_diameter_estimators_mm",
        {{"centre_radius", shape.face.centre * 1e3}, {"mean_caliper", shape.face.caliper * 1e3},
         {"hull_area", shape.face.area * 1e3}}},

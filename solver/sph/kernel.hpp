@@ -1,5 +1,5 @@
 #pragma once
-// Cubic spline kernel and its gradient factor (MODEL.md 28, 31): grad_a W_ab = x_ab f(q, h).
+// Cubic spline kernel and its gradient factor (model.md eqs. (28), (31)): grad_a W_ab = x_ab f(q, h).
 #include <cmath>
 
 namespace annsph::sph {
@@ -14,7 +14,7 @@ inline double kernel_W(double r, double h) {
   return 0.0;
 }
 
-// f(q, h) of eq. (31) = kernel_f_prefactor(h) * kernel_f_shape(q); q = 0 is not needed (a particle
+// f(q, h) of model.md eq. (31) = kernel_f_prefactor(h) * kernel_f_shape(q); q = 0 is not needed (a particle
 // is not its own neighbour). The shape is branch-free so that the pair sums vectorise.
 inline double kernel_f_prefactor(double h) { return 3.0 / (4.0 * kPi * h * h * h * h * h); }
 inline double kernel_f_shape(double q) {

@@ -17,13 +17,13 @@ using Tensor = std::array<Field, 9>;
 struct Particles {
   std::size_t n = 0;
   double mass = 0;     // kg, identical for all particles (BCC lattice, rho0 h^3 / 2)
-  double h = 0;        // m, smoothing length = lattice period (MODEL.md 6)
+  double h = 0;        // m, smoothing length = lattice period (model.md §6.1)
   double kernel_scale = 1;  // f is multiplied by this (sph/kernel_normalisation.hpp)
   Vec3Field x, v;      // m, m/s
-  Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, MODEL.md 1)
+  Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, model.md §1)
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
   Tensor u, w, S;      // total strain, plastic strain, stress deviator (Pa)
-  Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (MODEL.md 36)
+  Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (model.md eq. (36))
   // Domain decomposition (parallel/): this process advances the particles [first, last) and
   // mirrors the halo, particles other ranks own that its own interact with. Every array keeps the
   // global indexing (length n); outside these two sets its values are stale. One rank: [0, n).
@@ -56,14 +56,14 @@ struct PairFields {
   }
 };
 
-// Rates from the SPH sums (MODEL.md 32, 33, 36, 37), and the sums' scratch space.
+// Rates from the SPH sums (model.md eqs. (32), (33), (36), (37)), and the sums' scratch space.
 struct Rates {
   PairFields<6> pair_data;
   PairFields<9> pair_data_full;  // consistent correction only
   Vec3Field dv;   // m/s^2
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)
-  Tensor L;       // velocity gradient, L_ij = d v_j / d x_i (MODEL.md notation)
+  Tensor L;       // velocity gradient, L_ij = d v_j / d x_i (model.md §0)
   Tensor A;       // gradient correction -G^-1 per particle (identity without correction), from the last kinematic pass
   void resize(std::size_t count);
 };

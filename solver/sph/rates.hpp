@@ -1,5 +1,5 @@
 #pragma once
-// The SPH sums of MODEL.md section 6 over each particle's neighbours: density rate (32),
+// The SPH sums of model.md §6 over each particle's neighbours: density rate (32),
 // acceleration with Monaghan viscosity (33-35), energy rate (36, without the plastic heating,
 // which the material adds) and velocity gradient (37), optionally corrected.
 //

@@ -1,6 +1,6 @@
 #pragma once
-// The rod as SPH particles on a BCC lattice of period h (MODEL.md 6), and the measurement of
-// its length and impact-face diameter (MODEL.md 9).
+// The rod as SPH particles on a BCC lattice of period h (model.md §6.1), and the measurement of
+// its length and impact-face diameter (model.md §9).
 #include "particles.hpp"
 
 namespace annsph::sph {

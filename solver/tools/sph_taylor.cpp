@@ -1,4 +1,4 @@
-// sph-taylor: one Taylor-impact shot (MODEL.md 1-6, 9).
+// sph-taylor: one Taylor-impact shot (model.md §1-§6, §9).
 //   [mpirun -np N] sph-taylor --scene SCENE.json --out DIR [--eos FILE] [--restart]
 // Under mpirun each rank advances a slab of the rod (parallel/); rank 0 writes every output.
 #include <CLI/CLI.hpp>
@@ -114,7 +114,7 @@ int run_cli(int argc, char** argv) {
         throw InputError(b);
       }
     }
-    prepare_output_dir(out, restart, {{"--scene", scene_path}, {"--eos", s.eos_file}});
+    prepare_output_dir(out, restart, {{"--scene", scene_path}, {"--eos", s.eos.ann.file}});
     running = true;
     run::Simulation sim(s, comm);
     const bool root = comm.rank() == 0;

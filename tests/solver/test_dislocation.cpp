@@ -100,7 +100,7 @@ TEST(DislocationModel, MultiplicationForceChoiceStaysVisible) {
   const auto se = compress(eff, 1e5, {0.15}), sf = compress(full, 1e5, {0.15}), st = compress(total, 1e5, {0.15});
   std::printf("[ measured ] at plastic strain 0.15: F_eff %.3f GPa, full F %.3f GPa, F_eff with rho_I(0) in total %.3f GPa\n",
               se[0] / 1e9, sf[0] / 1e9, st[0] / 1e9);
-  EXPECT_GT(sf[0], 1.5 * se[0]);  // full resolved force in (22): runaway hardening (MODEL.md 4)
+  EXPECT_GT(sf[0], 1.5 * se[0]);  // full resolved force in (22): runaway hardening (model.md §4.1)
   EXPECT_LT(st[0], se[0]);        // fewer initial obstacles: softer
 }
 

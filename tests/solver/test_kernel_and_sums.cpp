@@ -72,7 +72,7 @@ TEST(SphSums, VelocityGradientOfALinearFieldIsExactInside) {
 TEST(SphSums, RawSumsOnTheArticlesLatticeOverestimateGradientsByThreePercent) {
   const double k = bcc_gradient_normalisation();
   std::printf("[ measured ] BCC (period h) gradient normalisation: %.6f\n", k);
-  EXPECT_NEAR(k, 1.0296, 5e-4);  // pins the finding reported against MODEL.md 6
+  EXPECT_NEAR(k, 1.0296, 5e-4);  // pins the finding of model.md §6.4
 }
 
 TEST(SphSums, RigidRotationHasAntisymmetricGradientAndNoDensityChange) {

@@ -11,7 +11,7 @@ using namespace annsph::material;
 
 TEST(Objectivity, RigidRotationRotatesStrainWithoutChangingIt) {
   // one particle with a prestrain, spun about an oblique axis through many small steps:
-  // u must stay Q u0 Q^T (same invariants), so S changes only by the rotation (MODEL.md 5, 9)
+  // u must stay Q u0 Q^T (same invariants), so S changes only by the rotation (model.md eqs. (5), (9))
   sph::Particles p;
   p.resize(1);
   const double u0[9] = {1e-3, 2e-4, 0, 2e-4, -5e-4, 1e-4, 0, 1e-4, 3e-4};

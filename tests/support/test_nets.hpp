@@ -26,7 +26,7 @@ inline eos::AnnNet random_eos_net(std::uint64_t seed, std::vector<int> sizes = {
   return eos::random_net(sizes, seed, in, out, 0.3);
 }
 
-// Independent evaluation of eqs. (25)-(27): naive loops in long double, straight from the text.
+// Independent evaluation of model.md eqs. (25)-(27): naive loops in long double, straight from the text.
 inline std::vector<long double> reference_eval(const eos::AnnNet& net, const std::vector<double>& x) {
   std::vector<long double> z(x.size());
   for (size_t i = 0; i < x.size(); ++i)

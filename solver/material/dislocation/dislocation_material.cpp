@@ -22,7 +22,7 @@ void DislocationMaterial::initialise(sph::Particles& p, std::uint64_t seed) {
 }
 
 namespace {
-// Q <- exp(-R dt) Q, with R = (L - L^T)/2 (Rodrigues): keeps Q orthogonal (MODEL.md 12).
+// Q <- exp(-R dt) Q, with R = (L - L^T)/2 (Rodrigues): keeps Q orthogonal (model.md eq. (12)).
 template <class Real>
 void rotate_orientation(const Real* L, double dt, Real* Q) {
   using std::cos, std::sin, std::sqrt, stdx::cos, stdx::sin, stdx::sqrt;

@@ -1,6 +1,6 @@
 #pragma once
 // The article's material: per particle a random lattice orientation (one rotation, rotated by
-// the material spin, MODEL.md 12) and 12 mobile + 12 immobile dislocation densities.
+// the material spin, model.md eq. (12)) and 12 mobile + 12 immobile dislocation densities.
 #include <array>
 
 #include "../material.hpp"

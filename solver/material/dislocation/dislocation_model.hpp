@@ -1,5 +1,5 @@
 #pragma once
-// Dislocation plasticity of one material point (MODEL.md 3-4): Orowan plastic strain rate (10)
+// Dislocation plasticity of one material point (model.md §3-§4): Orowan plastic strain rate (10)
 // from 12 slip systems with the quasi-stationary velocity (14-15), Taylor hardening (18-19) and
 // the mobile/immobile density kinetics (20-24). Integrated over a global step by adaptive
 // sub-steps whose size keeps each plastic strain increment a small fraction of the elastic
@@ -10,7 +10,7 @@
 
 namespace annsph::material {
 
-struct DislocationParams {  // Table 1 (MODEL.md 5), SI
+struct DislocationParams {  // Table 1 (model.md §5.1), SI
   double B0 = 0.45e-5, B1 = 2.5e-8;  // B = B0 + B1 T, Pa s
   double poisson = 0.34;
   double Ys0 = 30e6;                 // Pa
@@ -23,7 +23,7 @@ struct DislocationParams {  // Table 1 (MODEL.md 5), SI
   double rhoD0 = 1e11;               // m^-2 per system
   double rhoI0 = 1e13;               // m^-2, per system or in total (see rhoI0_per_system)
   bool rhoI0_per_system = true;
-  bool multiplication_effective_force = true;  // F_eff in (22) (MODEL.md reading); false: full F_d
+  bool multiplication_effective_force = true;  // F_eff in (22) (model.md §4.1); false: full F_d
   double atom_mass = 63.546 * 1.66053906660e-27;  // kg, for b(rho) (13)
   double substep_fraction = 0.05;
   int max_substeps = 200000;

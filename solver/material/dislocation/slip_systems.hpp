@@ -1,7 +1,7 @@
 #pragma once
-// The 12 {111}<110> slip systems of FCC (MODEL.md 3) in the crystal frame, and the lattice
+// The 12 {111}<110> slip systems of FCC (model.md §3) in the crystal frame, and the lattice
 // orientation of a particle as one rotation Q (M_d = Q M0_d Q^T: equivalent to integrating
-// eq. 12 for 12 tensors, at a twelfth of the cost).
+// model.md eq. (12) for 12 tensors, at a twelfth of the cost).
 #include <array>
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Quasi-stationary dislocation velocity (MODEL.md 14-15): the root of the drag balance
+// Quasi-stationary dislocation velocity (model.md eqs. (14)-(16)): the root of the drag balance
 // B V / (1 - V^2/c_t^2)^(3/2) = F_eff, written as |zeta| = u / (1 - u^2)^(3/2), u = |V|/c_t.
 // With t the real root of t^3 + t = |zeta|, u = t^(3/2) / sqrt(|zeta|). The article's closed
 // form for t cancels catastrophically for small zeta, so t comes from Newton's method started

@@ -1,5 +1,5 @@
 #pragma once
-// The equation of state as the solver uses it (MODEL.md 4): batched over the particles a rank owns.
+// The equation of state as the solver uses it (model.md eq. (4)): batched over the particles a rank owns.
 // The EOS value types are in eos/ (annsph/eos/); eos_config.hpp reads the scene's /eos block.
 #include <cstddef>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The equation of state (rho, E) -> (P, T, K) of eq. (4), backed by an AnnNet with 2 inputs
+// The equation of state (rho, E) -> (P, T, K) of model.md eq. (4), backed by an AnnNet with 2 inputs
 // and 3 outputs. A small value type in the spirit of singularity-eos: a scalar call and a
 // structure-of-arrays batched call, both optionally with the analytic derivatives.
 //

@@ -1,7 +1,7 @@
 #pragma once
-// A fully connected feed-forward net of any layer sizes as MODEL.md section 7 defines it:
+// A fully connected feed-forward net of any layer sizes as model.md §7 defines it:
 // Leaky ReLU (slope 0.01) hidden layers, sigmoid output layer, min-max normalisation of
-// inputs and outputs (eqs. 25-27). Value type: copyable, immutable once built except through
+// inputs and outputs (model.md eqs. (25)-(27)). Value type: copyable, immutable once built except through
 // parameters(), which the trainer uses; the trainer, eos-query and the solver all evaluate
 // through this one class, so they can never disagree.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Reader and writer of the Cu.EOS.ANNp format (article Appendix B, MODEL.md section 7).
+// Reader and writer of the Cu.EOS.ANNp format (article Appendix B, model.md §7.4).
 //
 // Layout written (and the one documented in README.md):
 //   line 1   L
