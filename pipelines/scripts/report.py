@@ -159,7 +159,9 @@ def main():
     thermo(a, md)
     curve = os.path.join(a.run, "eos", "Cu.EOS.ANNp.curve.csv")
     if os.path.exists(curve):
-        c = np.genfromtxt(curve, delimiter=",", names=True, skip_header=1)
+        with open(curve) as f:
+            comments = sum(1 for _ in iter(lambda: f.readline().startswith("#"), False))
+        c = np.genfromtxt(curve, delimiter=",", names=True, skip_header=comments)
         fig, ax = plt.subplots(figsize=(6, 4))
         for q in "PTK":
             ax.semilogy(c["wall_s"], 100 * c["train_mean_" + q], label="train mean " + q)
