@@ -105,10 +105,7 @@ def main():
                                "progress_every_s": 600}
                 # one seed keeps the folder names of a single-seed sweep (its runs are reused)
                 d = os.path.join(a.out, tag, "v" + r["velocity_m_s"], *([] if seeds == [1] else ["seed%d" % seed]))
-                os.makedirs(d, exist_ok=True)
-                p = os.path.join(d, "scene.json")
-                if not os.path.exists(p) or json.load(open(p)) != s:
-                    sweep.write_json_atomic(s, p)
+                p = sweep.write_scene(s, d)
                 runs.append((p, d))
                 index.append((vals, r, seed))
     results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)

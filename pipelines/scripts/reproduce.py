@@ -62,10 +62,7 @@ def main():
                     sweep.set_key(s, k, v)
                 s.setdefault("output", {})["progress_every_s"] = 600
                 d = os.path.join(a.out, vname, "v" + r["velocity_m_s"], "seed%d" % seed)
-                os.makedirs(d, exist_ok=True)
-                p = os.path.join(d, "scene.json")
-                if not os.path.exists(p) or json.load(open(p)) != s:
-                    sweep.write_json_atomic(s, p)
+                p = sweep.write_scene(s, d)
                 runs.append((p, d))
                 index.append((vname, r, seed))
     results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)

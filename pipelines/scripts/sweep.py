@@ -56,6 +56,15 @@ def set_key(scene, dotted, value):
         node = node.setdefault(k, {})
     node[keys[-1]] = value
 
+def write_scene(scene, out_dir):
+    """OUT_DIR/scene.json holding scene, rewritten only when it differs (so a finished run is kept);
+    returns its path."""
+    os.makedirs(out_dir, exist_ok=True)
+    p = os.path.join(out_dir, "scene.json")
+    if not os.path.exists(p) or json.load(open(p)) != scene:
+        write_json_atomic(scene, p)
+    return p
+
 def write_json_atomic(obj, path):
     tmp = path + ".tmp"
     with open(tmp, "w") as f:

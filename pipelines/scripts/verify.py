@@ -59,10 +59,7 @@ def main():
             sweep.set_key(s, k, v)
         s["output"] = {"timeseries_every_steps": 100, "snapshot_every_s": 0, "checkpoint_every_s": 0, "progress_every_s": 600}
         d = os.path.join(a.out, tag, "h%g" % h)
-        os.makedirs(d, exist_ok=True)
-        p = os.path.join(d, "scene.json")
-        if not os.path.exists(p) or json.load(open(p)) != s:
-            sweep.write_json_atomic(s, p)
+        p = sweep.write_scene(s, d)
         runs.append((p, d))
         index.append((tag, h))
     for h in hs:
