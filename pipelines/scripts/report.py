@@ -243,13 +243,19 @@ def main():
             md.append("![calibration sweep](calibration.png)\n")
     for title, sub_run, shipped, name in (
             ("Solver: error against run time", "solver-study", "solver_study", "study"),
-            ("Solver: stability suite", "stability", "stability_suite", "suite")):
+            ("Solver: stability suite", "stability", "stability_suite", "suite"),
+            ("Verification: the j2 bar against converged FEM, in h", "verify", "verify", "verify"),
+            ("The article's own model reproduced (Table A1 model columns)", "reproduce", "article_reproduction", "reproduce"),
+            ("Production calibration (h = 0.4 mm, seeds, reading choices)", "calibration-production",
+             "calibration_production", "calibration")):
         d = os.path.join(a.run, sub_run)
         src = "this run (`%s/`)" % sub_run
         if not os.path.exists(os.path.join(d, name + ".md")):
             d = os.path.join(root, "bench", "results", shipped)
-            src = "the measurement shipped in `bench/results/%s/` (not re-run here; `make %s` re-runs it)" % (
-                shipped, "solver-study" if name == "study" else "stability-suite")
+            target = {"study": "solver-study", "suite": "stability-suite", "verify": "verify", "reproduce": "reproduce",
+                      "calibration": "calibrate-production"}[name]
+            src = "the measurement shipped in `bench/results/%s/` (not re-run here; `make -C pipelines %s` re-runs it)" % (
+                shipped, target)
         if os.path.exists(os.path.join(d, name + ".md")):
             md.append("## %s\n" % title)
             md.append("From %s.\n" % src)
