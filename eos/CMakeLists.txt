@@ -6,7 +6,7 @@ target_include_directories(annsph_eos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(annsph_eos PUBLIC annsph_common Eigen3::Eigen)
 
 add_executable(eos-query tools/eos_query.cpp tools/batch_csv.cpp tools/batch_hdf5.cpp tools/table.cpp)
-target_link_libraries(eos-query PRIVATE annsph_eos CLI11::CLI11)
+target_link_libraries(eos-query PRIVATE annsph_eos annsph_hdf5 CLI11::CLI11)
 
 if(ANNSPH_BUILD_BENCH)
   add_executable(eos-bench bench/eos_bench.cpp)

@@ -8,7 +8,7 @@ add_library(annsph_md STATIC
   src/canonical_estimators.cpp src/isotherm_run.cpp src/curve_reduction.cpp
   src/curve_smoothing.cpp src/grueneisen_data.cpp src/training_set.cpp)
 target_include_directories(annsph_md PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(annsph_md PUBLIC annsph_common LAMMPS::lammps MPI::MPI_CXX PRIVATE Eigen3::Eigen OpenSSL::Crypto)
+target_link_libraries(annsph_md PUBLIC annsph_common annsph_hdf5 LAMMPS::lammps MPI::MPI_CXX PRIVATE Eigen3::Eigen OpenSSL::Crypto)
 
 add_executable(md-isotherms tools/md_isotherms.cpp)
 target_link_libraries(md-isotherms PRIVATE annsph_md CLI11::CLI11)

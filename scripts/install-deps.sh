@@ -12,13 +12,19 @@ PKGS=(
   libfmt-dev libssl-dev
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
-  openmpi-bin libopenmpi-dev
+  openmpi-bin libopenmpi-dev libhdf5-openmpi-dev
   lammps liblammps-dev lammps-data
   liblbfgspp-dev
   python3 python3-numpy python3-matplotlib python3-h5py
   gfortran python3-dev pybind11-dev python3-pybind11
   clang libclang-rt-14-dev libomp-dev
 )
+
+# ParaView's pvpython for the test solver_snapshots_in_paraview: about 140 packages, 0.7 GB installed,
+# minutes to install, so only on request (the test is reported skipped without it).
+if [ "${ANNSPH_WITH_PARAVIEW:-0}" = 1 ]; then
+  PKGS+=(python3-paraview)
+fi
 
 SUDO=""
 if [ "$(id -u)" != 0 ]; then

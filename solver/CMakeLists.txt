@@ -13,7 +13,7 @@ add_library(annsph_solver STATIC
   parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
   scene/scene.cpp run/simulation.cpp
   run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp
-  io/snapshot_xyz.cpp io/checkpoint.cpp
+  io/snapshot_fields.cpp io/snapshot_xyz.cpp io/particle_h5.cpp io/snapshot_h5.cpp io/checkpoint.cpp
   shot/timeseries.cpp shot/output_schedule.cpp shot/summary.cpp shot/profile_csv.cpp shot/restart.cpp shot/shot_runner.cpp)
 # The pair sums are explicit SIMD (std::experimental::simd, sph/rates.cpp); these flags let GCC keep
 # sqrt inline (no errno) and fuse the scalar tails. The order of every sum is still fixed at compile
@@ -21,7 +21,7 @@ add_library(annsph_solver STATIC
 set_source_files_properties(sph/rates.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(annsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(annsph_solver PUBLIC annsph_eos OpenMP::OpenMP_CXX MPI::MPI_CXX)
+target_link_libraries(annsph_solver PUBLIC annsph_eos annsph_hdf5_mpi OpenMP::OpenMP_CXX MPI::MPI_CXX)
 
 add_executable(sph-taylor tools/sph_taylor.cpp)
 target_link_libraries(sph-taylor PRIVATE annsph_solver CLI11::CLI11)
@@ -29,4 +29,6 @@ target_link_libraries(sph-taylor PRIVATE annsph_solver CLI11::CLI11)
 if(ANNSPH_BUILD_BENCH)
   add_executable(sph-bench bench/sph_bench.cpp)
   target_link_libraries(sph-bench PRIVATE annsph_solver)
+  add_executable(sph-snapshot-bench bench/snapshot_bench.cpp)
+  target_link_libraries(sph-snapshot-bench PRIVATE annsph_solver)
 endif()

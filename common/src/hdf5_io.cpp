@@ -56,6 +56,25 @@ File File::create(const std::string& path) {
   return File(Handle(id, H5Fclose), path);
 }
 
+#ifdef H5_HAVE_PARALLEL
+File File::create(const std::string& path, MPI_Comm comm) {
+  silence_hdf5();
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_mpio(fapl.id(), comm, MPI_INFO_NULL);
+  // metadata written once, by one process, instead of by each (HDF5's collective metadata writes)
+  H5Pset_coll_metadata_write(fapl.id(), true);
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
+  if (id < 0) throw InputError(path + ": cannot create HDF5 file (MPI-IO)");
+  return File(Handle(id, H5Fclose), path);
+}
+
+Handle File::transfer_collective() {
+  Handle h(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(h.id(), H5FD_MPIO_COLLECTIVE);
+  return h;
+}
+#endif
+
 bool File::exists(const std::string& obj) const {
   if (obj == "/" || obj.empty()) return true;
   size_t pos = 0;

@@ -64,16 +64,24 @@ void read_state(const h5::File& f, run::RunState& s) {
 }
 }  // namespace
 
-void write_checkpoint(const std::string& path, sph::Particles& p, material::Material& m, const run::RunState& s,
-                      const std::string& scene) {
+// A field is per particle when it has one value per particle; others (empty, or of another length)
+// are written whole by every rank alike and read whole.
+void write_checkpoint(const std::string& path, const parallel::Comm& c, const OwnedParticles& owned, sph::Particles& p,
+                      material::Material& m, const run::RunState& s, const std::string& scene) {
   sph::Tensor correction = s.gradient_correction;
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    auto f = h5::File::create(tmp.string());
-    for (const auto& n : fields(p, m, correction)) f.write("/" + n.name, *n.f, n.units);
+  write_atomically_collective(c, path, [&](const std::string& tmp) {
+    auto f = create_shared(tmp, c);
+    const auto write = [&](const std::string& name, const sph::Field& v, const char* units) {
+      if (v.size() == owned.total)
+        write_particle_field(f, c, name, owned, v, units);
+      else
+        f.write(name, v, units);
+    };
+    for (const auto& n : fields(p, m, correction)) write("/" + n.name, *n.f, n.units);
     // where the neighbour list was built, so that a restart rebuilds the very same list
     f.ensure_group("/neighbours");
     const char* ax = "xyz";
-    for (int d = 0; d < 3; ++d) f.write(std::string("/neighbours/x_build_") + ax[d], s.build_positions[d], "m");
+    for (int d = 0; d < 3; ++d) write(std::string("/neighbours/x_build_") + ax[d], s.build_positions[d], "m");
     write_state(f, s);
     f.set_attr("/", "particles", static_cast<double>(p.n));
     f.set_attr("/", "material", m.name());
@@ -81,23 +89,28 @@ void write_checkpoint(const std::string& path, sph::Particles& p, material::Mate
   });
 }
 
-run::RunState read_checkpoint(const std::string& path, sph::Particles& p, material::Material& m) {
+run::RunState read_checkpoint(const std::string& path, const OwnedParticles& stored, sph::Particles& p,
+                              material::Material& m) {
   const auto f = h5::File::open_read(path);
   if (static_cast<std::size_t>(f.attr_double("/", "particles")) != p.n || f.attr_string("/", "material") != m.name())
     throw InputError(path + ": checkpoint was written for another scene (particle count or material differ)");
+  const auto read = [&](const std::string& name, sph::Field& v) {
+    if (v.size() == p.n && f.length(name) == static_cast<long>(p.n)) {
+      read_particle_field(f, name, stored, [&](std::size_t i, double x) { v[i] = x; });
+      return;
+    }
+    auto all = f.read(name);
+    if (all.size() != v.size()) throw InputError(path + ": " + name + ": wrong length");
+    v = std::move(all);
+  };
   run::RunState s;
   for (auto& c : s.gradient_correction) c.assign(p.n, 0.0);
-  for (const auto& n : fields(p, m, s.gradient_correction)) {
-    auto v = f.read("/" + n.name);
-    if (v.size() != n.f->size()) throw InputError(path + ": /" + n.name + ": wrong length");
-    *n.f = std::move(v);
-  }
+  for (const auto& n : fields(p, m, s.gradient_correction)) read("/" + n.name, *n.f);
   if (f.exists("/neighbours/x_build_z")) {
     const char* ax = "xyz";
     for (int d = 0; d < 3; ++d) {
-      auto v = f.read(std::string("/neighbours/x_build_") + ax[d]);
-      if (v.size() != p.n) throw InputError(path + ": /neighbours: wrong length");
-      s.build_positions[d] = std::move(v);
+      s.build_positions[d].assign(p.n, 0.0);
+      read(std::string("/neighbours/x_build_") + ax[d], s.build_positions[d]);
     }
   }
   read_state(f, s);

@@ -52,8 +52,8 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
                                ? sph::KernelNormalisation::lattice
                                : sph::KernelNormalisation::none;
   if (auto o = r.optional_child("output")) {
-    o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "checkpoint_every_s",
-                       "progress_every_s"});
+    o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "snapshot_formats",
+                       "checkpoint_every_s", "progress_every_s"});
     s.timeseries_every = o->integer("timeseries_every_steps", 1, 1000000000, s.timeseries_every);
     s.snapshot_every = o->in_range("snapshot_every_s", 0.0, 1.0, s.snapshot_every);
     s.checkpoint_every = o->in_range("checkpoint_every_s", 0.0, 1.0, s.checkpoint_every);
@@ -71,6 +71,17 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
                            ": expected one of velocity, von_mises, plastic_strain, temperature, density, pressure");
         s.snapshot_fields.push_back(static_cast<io::SnapshotField>(k));
       }
+    }
+  }
+  if (auto o = r.optional_child("output"); o && o->has("snapshot_formats")) {  // which files a snapshot is
+    const auto& a = j["output"]["snapshot_formats"];
+    if (!a.is_array() || a.empty()) o->fail("snapshot_formats", "a non-empty array of \"hdf5\", \"xyz\"");
+    s.snapshot_xyz = s.snapshot_hdf5 = false;
+    for (size_t i = 0; i < a.size(); ++i) {
+      const std::string f = a[i].is_string() ? a[i].get<std::string>() : "";
+      if (f != "hdf5" && f != "xyz")
+        throw InputError(o->where("snapshot_formats") + "/" + std::to_string(i) + ": expected \"hdf5\" or \"xyz\"");
+      (f == "xyz" ? s.snapshot_xyz : s.snapshot_hdf5) = true;
     }
   }
   s.source = j;

@@ -38,6 +38,9 @@ struct Scene {
   double snapshot_every = 0;                // s; 0 = only the final state
   std::vector<io::SnapshotField> snapshot_fields{io::SnapshotField::velocity, io::SnapshotField::von_mises,
                                                  io::SnapshotField::plastic_strain, io::SnapshotField::temperature};
+  // snapshot files: extended XYZ (OVITO; one rank gathers and writes), HDF5 + XDMF (ParaView;
+  // every rank writes its own particles)
+  bool snapshot_xyz = true, snapshot_hdf5 = true;
   double checkpoint_every = 10e-6;          // s of simulated time
   double progress_every_s = 5;              // wall seconds between progress lines
   nlohmann::json source;

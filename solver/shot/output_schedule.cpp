@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
+#include "../io/snapshot_h5.hpp"
 #include "../io/snapshot_xyz.hpp"
 #include "restart.hpp"
 
@@ -29,18 +31,29 @@ OutputSchedule::OutputSchedule(run::Simulation& sim, const std::string& dir, boo
   const auto& sc = sim.scene();
   next_snapshot_ = sc.snapshot_every > 0 ? sim.time() + sc.snapshot_every : 1e300;
   next_checkpoint_ = sc.checkpoint_every > 0 ? sim.time() + sc.checkpoint_every : 1e300;
-  for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots")) (void)e, ++snapshot_index_;
+  std::set<std::string> stems;  // a resumed run numbers on after the snapshots already there, in any format
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots"))
+    if (e.path().filename().string().rfind("snap_", 0) == 0) stems.insert(e.path().stem().string());
+  snapshot_index_ = static_cast<int>(stems.size());
 }
 
 void OutputSchedule::start() {
   if (!resumed_) ts_.row(sim_);
 }
 
-void OutputSchedule::snapshot(const std::string& name) {
-  sim_.sync_state();
-  if (writer_)
-    io::write_snapshot_xyz((fs::path(dir_) / "snapshots" / name).string(), sim_.particles(), sim_.time(),
-                           sim_.scene().snapshot_fields);
+void OutputSchedule::snapshot(const std::string& stem) {
+  const auto& sc = sim_.scene();
+  const fs::path folder = fs::path(dir_) / "snapshots";
+  if (sc.snapshot_hdf5) {  // each rank its own particles: no gather
+    io::write_snapshot_h5((folder / (stem + ".h5")).string(), sim_.comm(), sim_.particles(),
+                          io::owned_particles(sim_.particles()), sim_.time(), sim_.steps(), sc.snapshot_fields);
+    if (writer_) io::write_snapshot_series_xdmf(folder.string());
+  }
+  if (sc.snapshot_xyz) {
+    sim_.sync_state();
+    if (writer_)
+      io::write_snapshot_xyz((folder / (stem + ".xyz")).string(), sim_.particles(), sim_.time(), sc.snapshot_fields);
+  }
 }
 
 void OutputSchedule::after_step() {
@@ -49,7 +62,7 @@ void OutputSchedule::after_step() {
   if (sim_.steps() % sc.timeseries_every == 0) ts_.row(sim_);
   if (sim_.time() >= next_snapshot_) {
     char name[64];
-    std::snprintf(name, sizeof name, "snap_%05d.xyz", snapshot_index_++);
+    std::snprintf(name, sizeof name, "snap_%05d", snapshot_index_++);
     snapshot(name);
     next_snapshot_ += sc.snapshot_every;
   }
@@ -79,7 +92,7 @@ void OutputSchedule::progress() {
 void OutputSchedule::finish() {
   ts_.row(sim_);
   ts_.close();
-  snapshot("final.xyz");
+  snapshot("final");
   save_checkpoint(checkpoint_, sim_);  // also gathers the state for what follows
 }
 

@@ -12,15 +12,16 @@ namespace annsph::shot {
 
 class OutputSchedule {
  public:
-  // Every rank builds one (outputs are collective); rank 0 writes.
+  // Every rank builds one (outputs are collective); rank 0 writes, except the HDF5 snapshots and the
+  // checkpoint, which every rank writes its particles of.
   OutputSchedule(run::Simulation& sim, const std::string& dir, bool resumed, bool quiet, const WallClock& wall);
   void start();       // collective: the initial row (not on a resumed run)
   void after_step();  // collective: what is due after the step just taken
-  void finish();      // collective: the last row, snapshots/final.xyz and the checkpoint
+  void finish();      // collective: the last row, snapshots/final.* and the checkpoint
   double seconds() const { return seconds_; }  // wall seconds the outputs due after steps took
 
  private:
-  void snapshot(const std::string& name);
+  void snapshot(const std::string& stem);  // collective: snapshots/STEM.h5 + .xmf, STEM.xyz
   void progress();
   run::Simulation& sim_;
   std::string dir_, checkpoint_;

@@ -7,7 +7,7 @@
 
 namespace annsph::shot {
 
-// Collective: every rank calls it, rank 0 writes.
+// Collective: every rank calls it and writes the particles it owns.
 void save_checkpoint(const std::string& path, run::Simulation& sim);
 // Collective: every rank reads. The simulation must be built from the same scene.
 void resume_from_checkpoint(const std::string& path, run::Simulation& sim);

@@ -63,7 +63,10 @@ void prepare_output_dir(const std::string& out, bool restart,
     stale.push_back(fs::path(out) / "checkpoint.h5");
     for (const auto& e : fs::directory_iterator(fs::path(out) / "snapshots", ec)) {
       const std::string n = e.path().filename().string();
-      if ((n.rfind("snap_", 0) == 0 || n == "final.xyz") && e.path().extension() == ".xyz") stale.push_back(e.path());
+      const auto x = e.path().extension();
+      if ((n.rfind("snap_", 0) == 0 || e.path().stem() == "final" || n == "snapshots.xmf") &&
+          (x == ".xyz" || x == ".h5" || x == ".xmf"))
+        stale.push_back(e.path());
     }
   }
   for (const auto& p : stale) {

@@ -9,7 +9,7 @@ gtest_discover_tests(test_solver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS solver)
 
 # The slab decomposition against one rank, in-process, on 2 and 3 ranks (3 slabs on 2 cores: oversubscribed).
 add_executable(test_solver_mpi test_solver_mpi.cpp)
-target_link_libraries(test_solver_mpi PRIVATE annsph_solver GTest::gtest MPI::MPI_CXX)
+target_link_libraries(test_solver_mpi PRIVATE annsph_solver annsph_test_support GTest::gtest MPI::MPI_CXX)
 target_compile_definitions(test_solver_mpi PRIVATE ANNSPH_SHIPPED_EOS="${CMAKE_SOURCE_DIR}/pipelines/eos/Cu.EOS.ANNp")
 foreach(ranks 2 3)
   add_test(NAME solver_decomposition_${ranks}_ranks
@@ -18,3 +18,19 @@ foreach(ranks 2 3)
             $<TARGET_FILE:test_solver_mpi>)
   set_tests_properties(solver_decomposition_${ranks}_ranks PROPERTIES TIMEOUT 600 LABELS solver RUN_SERIAL TRUE)
 endforeach()
+
+# ParaView opens the XDMF index of the HDF5 snapshots and reads back the solver's numbers. Needs
+# pvpython (Debian's python3-paraview, not in scripts/install-deps.sh by default: see there).
+find_program(ANNSPH_PVPYTHON pvpython)
+if(ANNSPH_PVPYTHON)
+  add_test(NAME solver_snapshots_in_paraview
+    COMMAND ${CMAKE_COMMAND} -DSPH=$<TARGET_FILE:sph-taylor> -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DPVPYTHON=${ANNSPH_PVPYTHON}
+            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/paraview_check -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/paraview
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_snapshots.cmake)
+  set_tests_properties(solver_snapshots_in_paraview PROPERTIES TIMEOUT 300 LABELS solver)
+else()
+  message(STATUS "pvpython not found: the ParaView snapshot test is skipped (apt-get install python3-paraview)")
+  add_test(NAME solver_snapshots_in_paraview
+    COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: pvpython not found (Debian package python3-paraview); the XDMF/HDF5 snapshots were not checked in ParaView")
+  set_tests_properties(solver_snapshots_in_paraview PROPERTIES LABELS solver SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()

@@ -124,6 +124,9 @@ std::vector<Case> documented_keys() {
       {"/output/timeseries_every_steps", 5},
       {"/output/snapshot_every_s", 3e-7},
       {"/output/snapshot_fields", json::array({"density", "pressure"})},
+      {"/output/snapshot_formats", json::array({"xyz"})},
+      {"/output/snapshot_formats", json::array({"hdf5"})},
+      {"/output/snapshot_formats", json::array({"vtk"})},  // refused
       {"/output/checkpoint_every_s", 1e-9, {{"/time/max_energy_error", 0.0}}},  // seen when a run stops
   };
   const std::vector<std::pair<std::string, json>> dislocation = {

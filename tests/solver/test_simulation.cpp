@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "annsph/common/error.hpp"
+#include "h5_contents.hpp"
 #include "shot/restart.hpp"
 #include "material/dislocation/dislocation_model.hpp"
 #include "material/tensor3.hpp"
@@ -326,4 +327,11 @@ TEST(SphTaylorCli, TwoRanksWriteTheSameShotAsOne) {
   ASSERT_EQ(b.code, 0) << b.output;
   EXPECT_NE(b.output.find("resumed at"), std::string::npos) << b.output;
   EXPECT_EQ(text(dir / "one/snapshots/final.xyz"), text(dir / "resumed/snapshots/final.xyz"));
+  // the HDF5 snapshot holds the same on 1, 2 and (resumed) 3 ranks; ParaView's index beside it
+  const std::string h1 = test::h5_contents((dir / "one/snapshots/final.h5").string());
+  EXPECT_NE(h1.find("position ["), std::string::npos) << h1.substr(0, 300);
+  EXPECT_EQ(h1, test::h5_contents((dir / "two/snapshots/final.h5").string()));
+  EXPECT_EQ(h1, test::h5_contents((dir / "resumed/snapshots/final.h5").string()));
+  EXPECT_NE(text(dir / "resumed/snapshots/final.xmf").find("final.h5:/velocity"), std::string::npos);
+  EXPECT_NE(text(dir / "resumed/snapshots/snapshots.xmf").find("CollectionType=\"Temporal\""), std::string::npos);
 }

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <cmath>
 #include <filesystem>
 
+#include "h5_contents.hpp"
+#include "io/snapshot_h5.hpp"
+#include "material/tensor3.hpp"
 #include "shot/restart.hpp"
 #include "shot/shot_runner.hpp"
 #include "run/simulation.hpp"
@@ -125,6 +129,103 @@ TEST(Decomposition, RestartOnRanksContinuesTheOneRankRun) {
   for (int s = 0; s < 50; ++s) EXPECT_FALSE(b.step().has_value());
   EXPECT_EQ(b.steps(), one.steps());
   EXPECT_EQ(mismatches(b, one), 0);
+}
+
+// A folder every rank sees, made by rank 0.
+std::filesystem::path shared_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(world().size()));
+  if (world().rank() == 0) std::filesystem::create_directories(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  return dir;
+}
+
+TEST(Decomposition, RestartOnAnotherRankCountContinuesTheOneRankRun) {
+  auto j = small_scene("dislocation", 150, "leapfrog");
+  const auto dir = shared_dir("annsph_test_mpi_restart_other");
+  run::Simulation one(make(j));
+  for (int s = 0; s < 50; ++s) EXPECT_FALSE(one.step().has_value());
+  // written by one rank, continued on all; written by all, continued on one
+  if (world().rank() == 0) shot::save_checkpoint((dir / "by_one.h5").string(), one);
+  MPI_Barrier(MPI_COMM_WORLD);
+  run::Simulation dist(make(j), world());
+  shot::resume_from_checkpoint((dir / "by_one.h5").string(), dist);
+  for (int s = 0; s < 30; ++s) EXPECT_FALSE(dist.step().has_value());
+  shot::save_checkpoint((dir / "by_all.h5").string(), dist);
+  run::Simulation back(make(j));
+  shot::resume_from_checkpoint((dir / "by_all.h5").string(), back);
+  for (int s = 0; s < 30; ++s) EXPECT_FALSE(back.step().has_value());
+  for (int s = 0; s < 60; ++s) EXPECT_FALSE(one.step().has_value());
+  EXPECT_EQ(back.steps(), one.steps());
+  EXPECT_EQ(mismatches(back, one), 0);
+}
+
+TEST(Output, HdfSnapshotFromAllRanksHoldsWhatTheOneRankSnapshotHolds) {
+  auto j = small_scene("dislocation", 150, "leapfrog");
+  const auto dir = shared_dir("annsph_test_mpi_snapshot");
+  const std::vector<io::SnapshotField> all = {io::SnapshotField::velocity,    io::SnapshotField::von_mises,
+                                              io::SnapshotField::plastic_strain, io::SnapshotField::temperature,
+                                              io::SnapshotField::density,     io::SnapshotField::pressure};
+  run::Simulation one(make(j)), dist(make(j), world());
+  for (int s = 0; s < 60; ++s) EXPECT_FALSE(one.step().has_value() || dist.step().has_value());
+  // the distributed run as it is between steps: no gather before the write
+  io::write_snapshot_h5((dir / "dist.h5").string(), world(), dist.particles(), io::owned_particles(dist.particles()),
+                        dist.time(), dist.steps(), all);
+  if (world().rank() == 0) {
+    io::write_snapshot_h5((dir / "one.h5").string(), parallel::Comm(), one.particles(),
+                          io::owned_particles(one.particles()), one.time(), one.steps(), all);
+    const std::string a = test::h5_contents((dir / "one.h5").string());
+    EXPECT_NE(a.find("plastic_strain ["), std::string::npos) << a.substr(0, 400);
+    EXPECT_EQ(a, test::h5_contents((dir / "dist.h5").string()));
+    // and what the file holds is the solver's own numbers
+    const auto f = h5::File::open_read((dir / "dist.h5").string());
+    const auto& p = one.particles();
+    const auto rho = f.read("/density"), vm = f.read("/von_mises");
+    ASSERT_EQ(rho.size(), p.n);
+    long bad = 0;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double S[9];
+      for (int k = 0; k < 9; ++k) S[k] = p.S[k][i];
+      // von Mises to round-off: FMA contraction may differ between this inlined copy and the writer's
+      bad += rho[i] != p.rho[i], bad += std::fabs(vm[i] - material::von_mises(S)) > 1e-14 * vm[i];
+    }
+    EXPECT_EQ(bad, 0);
+    EXPECT_EQ(f.attr_double("/", "step"), static_cast<double>(one.steps()));
+    EXPECT_EQ(f.attr_string("/density", "units"), "kg/m^3");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+// Ownership that is not a block (what local storage with migration gives): every rank owns every
+// size-th particle, held in reverse order at local indices of its own.
+TEST(Output, ParticlesOfAnyOwnershipLandAtTheirGlobalIds) {
+  const auto dir = shared_dir("annsph_test_mpi_owned");
+  const std::uint64_t n = 1001;
+  io::OwnedParticles o;
+  o.total = n;
+  std::vector<double> mine;
+  for (std::uint64_t g = n; g-- > 0;)
+    if (static_cast<int>(g % world().size()) == world().rank()) {
+      o.local.push_back(mine.size());
+      o.global.push_back(g);
+      mine.push_back(1.5 * static_cast<double>(g));
+    }
+  const std::string path = (dir / "owned.h5").string();
+  io::write_atomically_collective(world(), path, [&](const std::string& tmp) {
+    auto f = io::create_shared(tmp, world());
+    io::write_particle_field(f, world(), "/v", o, mine, "1");
+    io::write_particle_field(f, world(), "/v3", o, 3, [&](std::size_t i, double* out) {
+      for (int c = 0; c < 3; ++c) out[c] = mine[i] + c;
+    }, "1");
+  });
+  long bad = 0;
+  const auto f = h5::File::open_read(path);
+  const auto v = f.read("/v");
+  for (std::uint64_t g = 0; g < n; ++g) bad += v[g] != 1.5 * static_cast<double>(g);
+  std::vector<double> back(mine.size(), -1);
+  io::read_particle_field(f, "/v", o, [&](std::size_t i, double x) { back[i] = x; });
+  bad += back != mine;
+  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(test::h5_contents(path).find("v3 [1001 x 3]") != std::string::npos, true);
 }
 
 TEST(Decomposition, AFailureIsReportedAlikeOnEveryRank) {

@@ -1,7 +1,9 @@
 #pragma once
 // Thin RAII layer over the HDF5 C API: the handful of operations every stage needs (1-D double
 // datasets with a `units` attribute, string attributes, groups, streaming by slabs). Errors are
-// InputErrors naming the file and the object.
+// InputErrors naming the file and the object. Built against the serial HDF5 (annsph_hdf5) or the
+// Open MPI one (annsph_hdf5_mpi, common/CMakeLists.txt); the latter adds files opened by every
+// rank of a communicator together.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -32,6 +34,13 @@ class File {
   static File open_read(const std::string& path);
   static File open_rw(const std::string& path);
   static File create(const std::string& path);  // truncates: callers write to a temp path
+#ifdef H5_HAVE_PARALLEL
+  // Collective over comm (MPI-IO): every rank then makes every group, dataset and attribute call
+  // with the same arguments; dataset contents are written by selection (H5Dwrite with the
+  // transfer list transfer_collective()).
+  static File create(const std::string& path, MPI_Comm comm);
+  static Handle transfer_collective();  // a dataset transfer property list
+#endif
   const std::string& path() const { return path_; }
   hid_t id() const { return h_.id(); }
 
