@@ -41,7 +41,9 @@ def main(out):
         xyz.setdefault(t, (p, cols))  # final at the time of the last snap_ is that state again
     failures = []
     for reader_name in ("XDMFReader", "Xdmf3ReaderS"):
-        reader = getattr(simple, reader_name)(FileNames=[os.path.join(folder, "snapshots.xmf")])
+        index = os.path.join(folder, "snapshots.xmf")
+        reader = getattr(simple, reader_name)(
+            **({"FileNames": [index]} if reader_name == "XDMFReader" else {"FileName": [index]}))
         times = list(reader.TimestepValues)
         print(f"{reader_name}: {len(times)} time steps, arrays {list(reader.PointData.keys())}")
         if len(times) != len(xyz):
@@ -65,7 +67,7 @@ def main(out):
                     failures.append(f"{reader_name} t={t}: no array {name}")
                     continue
                 v = vtk_to_numpy(arr).reshape(len(ref), -1)
-                if not close(v, ref, 1e-6):
+                if not close(v, ref, 1e-5):  # %.6g: half a unit of the 6th digit
                     failures.append(f"{reader_name} t={t}: {name} differs from {path} "
                                     f"(max |diff| {np.max(np.abs(v - ref)):.3g})")
                 checked.append(name)
