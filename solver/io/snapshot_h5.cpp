@@ -27,6 +27,8 @@ std::string grid(const std::string& h5_name, const std::string& name, std::uint6
   std::ostringstream o;
   o << "    <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
     << "      <Time Value=\"" << t << "\"/>\n"
+    << "      <Information Name=\"units\" Value=\"SI: time s, position m; attribute names carry their units "
+       "(plastic_strain_vM: von Mises equivalent, 1)\"/>\n"
     << "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
     << "      <Geometry GeometryType=\"XYZ\">\n        " << data_item(h5_name, "/position", n, 3)
     << "\n      </Geometry>\n";
