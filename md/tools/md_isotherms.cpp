@@ -91,8 +91,13 @@ int run(int argc, char** argv, int rank, int size) {
 
   const auto t0 = std::chrono::steady_clock::now();
   int failed = 0;
+  // Static hand-out, so that which group runs what depends only on the rank count (the last group may
+  // be larger, and LAMMPS's sums depend on how many ranks share a run). The branch order alternates from
+  // one temperature to the next: with two groups each gets half the compression runs, the longer ones,
+  // instead of one group getting them all.
+  const auto slot = [](size_t i) { return 2 * (i / 2) + ((i % 2) ^ ((i / 2) % 2)); };
   for (size_t i = 0; i < runs.size(); ++i) {
-    if (static_cast<int>(i % ngroups) != group) continue;
+    if (static_cast<int>(slot(i) % ngroups) != group) continue;
     const RunKey& k = runs[i];
     const std::string part = parts + "/" + k.name() + ".h5";
     int skip = 0;
