@@ -1,7 +1,8 @@
 # solver: SPH Taylor impact. sph/ (kernel, neighbours, sums, rod), material/ (EOS adapters,
-# elastic, j2, dislocation/), parallel/ (MPI slabs and halos), scene/ (JSON), run/ (the step: integrators/,
-# the run state), io/ (file formats), shot/ (the loop of a shot and its outputs), measure/ (the deformed
-# rod's diameters and profile).
+# elastic, j2, dislocation/), simd/ (the one SIMD layer of the pair sums and the material kernels),
+# parallel/ (MPI slabs and halos), scene/ (JSON), run/ (the step: integrators/, the run state),
+# io/ (file formats), shot/ (the loop of a shot and its outputs), measure/ (the deformed rod's
+# diameters and profile).
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   measure/footprint.cpp measure/shot_shape.cpp
@@ -15,7 +16,7 @@ add_library(annsph_solver STATIC
   run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp
   io/snapshot_xyz.cpp io/checkpoint.cpp
   shot/timeseries.cpp shot/output_schedule.cpp shot/summary.cpp shot/profile_csv.cpp shot/restart.cpp shot/shot_runner.cpp)
-# The pair sums are explicit SIMD (std::experimental::simd, sph/rates.cpp); these flags let GCC keep
+# The pair sums are explicit SIMD (simd/simd.hpp, in sph/rates.cpp); these flags let GCC keep
 # sqrt inline (no errno) and fuse the scalar tails. The order of every sum is still fixed at compile
 # time, so results stay deterministic and independent of the thread and rank count.
 set_source_files_properties(sph/rates.cpp PROPERTIES COMPILE_OPTIONS

@@ -7,7 +7,7 @@ namespace annsph::material {
 using T9 = double[9];
 
 inline double trace(const double* a) { return a[0] + a[4] + a[8]; }
-// Real: double, or RealV for kLanes particles at once (simd.hpp)
+// Real: double, or RealV for kLanes particles at once (solver/simd/simd.hpp)
 template <class Real>
 inline Real ddot(const Real* a, const Real* b) {
   Real s = a[0] * b[0];

@@ -2,15 +2,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <experimental/simd>
 #include <vector>
 
 #include "kernel.hpp"
+#include "simd/simd.hpp"
 
 namespace annsph::sph {
 namespace {
-
-namespace stdx = std::experimental;
 
 // Packs what a neighbour contributes into one record per particle; positions at x + shift v.
 // row-major component k of T in a record of NT values
@@ -73,7 +71,7 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 
 // One pass over every particle's neighbours; Force and Kin select which sums it forms, so the
 // fused and the split calls share one copy of the pair arithmetic. The neighbours come in windows
-// of kWindow consecutive indices (neighbour_list.hpp), computed as one SIMD vector (the lanes of
+// of kWindow consecutive indices (neighbour_list.hpp), computed as one SIMD vector (solver/simd/simd.hpp; the lanes of
 // non-neighbours and pairs beyond 2h get f = 0, and every contribution carries f); each lane
 // accumulates its own partial sums, added at the end. The order of every sum is fixed by the
 // particle's windows, so the result does not depend on the thread or rank count. Moment adds the
@@ -84,7 +82,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
                Rates& out) {
   using F = PairFields<NT>;
   constexpr int W = NeighbourList::kWindow;
-  using V = stdx::fixed_size_simd<double, W>;
+  using V = simd::Vec<W>;
   using M = typename V::mask_type;
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
@@ -110,23 +108,20 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     const std::uint32_t wb = nl.window_begin(i), we = nl.window_end(i);
     for (std::uint32_t w = wb; w < we; ++w) {
       const std::uint32_t j = wfirst[w];
-      const auto load = [j](const double* f) { return V(f + j, stdx::element_aligned); };
+      const auto load = [j](const double* f) { return simd::load<W>(f + j); };
       const M listed = lane_on[wmask[w]] != 0;
       const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
-      V r2 = dx * dx + dy * dy + dz * dz;
-      stdx::where(!listed, r2) = 4 * rmax2;  // lanes that are not neighbours (the particle itself, say) get f = 0
+      // lanes that are not neighbours (the particle itself, say) get f = 0
+      const V r2 = simd::select(!listed, V(4 * rmax2), dx * dx + dy * dy + dz * dz);
       const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi - load(VZ);
       const V vx = dvx * dx + dvy * dy + dvz * dz;
       const V rj = load(RHO), inv_rj = load(IR);
       // (31), the cubic spline's f
-      const V q = stdx::sqrt(r2) * inv_h, w2 = 2 - q;
-      V shape = 3 * q - 4;
-      stdx::where(q > 1, shape) = -w2 * w2 / q;
-      stdx::where(r2 >= rmax2, shape) = 0;
+      const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
+      const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 / q, 3 * q - 4));
       const V f = fs * shape;
       // (34), (35): approaching pairs only
-      V theta = -h * vx / (r2 + eps2);
-      stdx::where(vx >= 0, theta) = 0;
+      const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
       const V Theta = theta * (ci + load(CC) + 4 * theta) / (ri + rj);
       const V inv = inv_ri * inv_rj;
       const V mf = m * f;
@@ -156,16 +151,16 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       }
     }
     if constexpr (Force) {
-      out.dv[0][i] = stdx::reduce(ax), out.dv[1][i] = stdx::reduce(ay), out.dv[2][i] = stdx::reduce(az);
+      out.dv[0][i] = simd::sum(ax), out.dv[1][i] = simd::sum(ay), out.dv[2][i] = simd::sum(az);
     }
     if constexpr (Kin) {
-      double L[9] = {m * stdx::reduce(L0), m * stdx::reduce(L1), m * stdx::reduce(L2),
-                     m * stdx::reduce(L3), m * stdx::reduce(L4), m * stdx::reduce(L5),
-                     m * stdx::reduce(L6), m * stdx::reduce(L7), m * stdx::reduce(L8)};
-      const double g0 = m * stdx::reduce(G0), g1 = m * stdx::reduce(G1), g2 = m * stdx::reduce(G2),
-                   g4 = m * stdx::reduce(G4), g5 = m * stdx::reduce(G5), g8 = m * stdx::reduce(G8);
+      double L[9] = {m * simd::sum(L0), m * simd::sum(L1), m * simd::sum(L2),
+                     m * simd::sum(L3), m * simd::sum(L4), m * simd::sum(L5),
+                     m * simd::sum(L6), m * simd::sum(L7), m * simd::sum(L8)};
+      const double g0 = m * simd::sum(G0), g1 = m * simd::sum(G1), g2 = m * simd::sum(G2),
+                   g4 = m * simd::sum(G4), g5 = m * simd::sum(G5), g8 = m * simd::sum(G8);
       const double Gm[9] = {g0, g1, g2, g1, g4, g5, g2, g5, g8};
-      double drho_i = m * stdx::reduce(drho), dE_i = stdx::reduce(dE);
+      double drho_i = m * simd::sum(drho), dE_i = simd::sum(dE);
       double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
       if (Moment && inverse_moment(Gm, A)) {
         double Lc[9];
@@ -179,7 +174,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
         }
       }
       out.drho[i] = drho_i;
-      out.dE[i] = dE_i + stdx::reduce(dEv);
+      out.dE[i] = dE_i + simd::sum(dEv);
       for (int k = 0; k < 9; ++k) out.L[k][i] = L[k], out.A[k][i] = A[k];
     }
   }

@@ -154,7 +154,7 @@ MaterialPoint lane_case(int c) {
 constexpr double lane_rate[4] = {0, 1e2, 1e5, 1e6};
 }  // namespace
 
-// The solver runs the model kLanes particles at a time (material/simd.hpp): each lane must follow
+// The solver runs the model kLanes particles at a time (solver/simd/simd.hpp): each lane must follow
 // its own sub-steps, match the one-point model, and not depend on its neighbours in the block.
 TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
   const DislocationParams prm;

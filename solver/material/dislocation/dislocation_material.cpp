@@ -25,7 +25,7 @@ namespace {
 // Q <- exp(-R dt) Q, with R = (L - L^T)/2 (Rodrigues): keeps Q orthogonal (model.md eq. (12)).
 template <class Real>
 void rotate_orientation(const Real* L, double dt, Real* Q) {
-  using std::cos, std::sin, std::sqrt, stdx::cos, stdx::sin, stdx::sqrt;
+  using std::cos, std::sin, std::sqrt, simd::cos, simd::sin, simd::sqrt;
   const Real wx = 0.5 * (L[5] - L[7]), wy = 0.5 * (L[6] - L[2]), wz = 0.5 * (L[1] - L[3]);
   // R = [[0, wz, -wy], [-wz, 0, wx], [wy, -wx, 0]]; A = -R dt
   const Real zero = 0;
@@ -45,7 +45,7 @@ void rotate_orientation(const Real* L, double dt, Real* Q) {
 }
 }  // namespace
 
-// kLanes consecutive particles at a time (material/simd.hpp); the last block of a rank's range
+// kLanes consecutive particles at a time (solver/simd/simd.hpp); the last block of a rank's range
 // may be partial. A block's lanes take their own number of plasticity sub-steps.
 StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, double dt) {
   const SlipSystems& sys = fcc_slip_systems();

@@ -10,7 +10,7 @@ namespace annsph::material {
 
 template <class Real>
 Real burgers_vector(const Real& rho, double m1) {
-  using std::cbrt, stdx::cbrt;
+  using std::cbrt, simd::cbrt;
   return cbrt(4 * m1 / rho) / std::sqrt(2.0);
 }
 
@@ -27,7 +27,7 @@ void stress_deviator(const MaterialPointT<Real>& p, Real* S) {
 template <class Real>
 PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt, MaterialPointT<Real>& p) {
   using std::copysign, std::fabs, std::max, std::min, std::sqrt;
-  using stdx::copysign, stdx::fabs, stdx::max, stdx::min, stdx::sqrt;
+  using simd::copysign, simd::fabs, simd::max, simd::min, simd::sqrt;
   PlasticResultT<Real> res;
   const Real b = burgers_vector(p.rho, prm.atom_mass);
   const Real ct = sqrt(p.G / p.rho);

@@ -5,10 +5,13 @@
 // sub-steps whose size keeps each plastic strain increment a small fraction of the elastic
 // strain and each density change a small fraction of the density, so it stays stable and
 // accurate when the step is far longer than the plastic relaxation time.
-#include "../simd.hpp"
+#include "simd/simd.hpp"
 #include "slip_systems.hpp"
 
 namespace annsph::material {
+
+// the kernels' number types and branch helpers (solver/simd/simd.hpp)
+using simd::any, simd::kLanes, simd::load, simd::Mask, simd::RealV, simd::select, simd::store;
 
 struct DislocationParams {  // Table 1 (model.md §5.1), SI
   double B0 = 0.45e-5, B1 = 2.5e-8;  // B = B0 + B1 T, Pa s
@@ -29,7 +32,7 @@ struct DislocationParams {  // Table 1 (model.md §5.1), SI
   int max_substeps = 200000;
 };
 
-// One material point (Real = double), or kLanes of them side by side (Real = RealV, simd.hpp).
+// One material point (Real = double), or kLanes of them side by side (Real = RealV, solver/simd/simd.hpp).
 template <class Real>
 struct MaterialPointT {
   Real rho = 0, T = 0, divv = 0, G = 0;   // kg/m^3, K, 1/s, Pa

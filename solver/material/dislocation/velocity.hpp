@@ -7,17 +7,20 @@
 #include <cmath>
 #include <type_traits>
 
-#include "../simd.hpp"
+#include "simd/simd.hpp"
 
 namespace annsph::material {
 
+// the kernels' number types and branch helpers (solver/simd/simd.hpp)
+using simd::any, simd::kLanes, simd::load, simd::Mask, simd::RealV, simd::select, simd::store;
+
 // Returns V / c_t for the dimensionless drive zeta = F_eff / (c_t B); |result| < 1. Real: double
-// or RealV (material/simd.hpp).
+// or RealV (solver/simd/simd.hpp).
 template <class Real>
   requires std::is_same_v<Real, double> || std::is_same_v<Real, RealV>
 Real dislocation_velocity_ratio(const Real& zeta) {
   using std::cbrt, std::copysign, std::fabs, std::min, std::sqrt;
-  using stdx::cbrt, stdx::copysign, stdx::fabs, stdx::min, stdx::sqrt;
+  using simd::cbrt, simd::copysign, simd::fabs, simd::min, simd::sqrt;
   const Real z = fabs(zeta);
   const Mask<Real> zero = z == 0;
   Mask<Real> active = !zero;

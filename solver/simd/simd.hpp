@@ -1,0 +1,68 @@
+#pragma once
+// The solver's one SIMD layer (std::experimental::simd, Parallelism TS v2), dimensionless: it
+// holds numbers of any unit. Two users:
+//  - the material kernels, written once over a number type Real: double (one particle, used by
+//    the tests and the scalar tools) or RealV (kLanes consecutive particles in one vector, what
+//    the solver runs). Branches become select() and loops whose length differs per particle run
+//    until any() lane is left, with the finished lanes frozen;
+//  - the SPH pair sums (sph/rates.cpp), one vector per window of neighbour indices (Vec<W>).
+// Every operation is element-wise, so a particle's result does not depend on which lane or block
+// it was computed in; sum() adds a vector's lanes in one fixed order.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <experimental/simd>
+#include <vector>
+
+namespace annsph::simd {
+
+namespace stdx = std::experimental;
+// the element-wise maths of the vectors, found beside std:: in the kernels' using-declarations
+using stdx::cbrt, stdx::copysign, stdx::cos, stdx::fabs, stdx::max, stdx::min, stdx::sin, stdx::sqrt;
+
+template <int W>
+using Vec = stdx::fixed_size_simd<double, W>;  // W doubles
+inline constexpr int kLanes = 4;
+using RealV = Vec<kLanes>;
+
+template <class Real>
+using Mask = decltype(Real() < Real());  // bool for double
+
+inline double select(bool m, double a, double b) { return m ? a : b; }
+// a in the lanes where m is set, b elsewhere
+template <int W>
+inline Vec<W> select(const typename Vec<W>::mask_type& m, const Vec<W>& a, Vec<W> b) {
+  stdx::where(m, b) = a;
+  return b;
+}
+inline RealV select(const RealV::mask_type& m, const RealV& a, RealV b) { return select<kLanes>(m, a, b); }
+inline bool any(bool m) { return m; }
+template <class M>
+  requires stdx::is_simd_mask_v<M>
+inline bool any(const M& m) {
+  return stdx::any_of(m);
+}
+
+// the sum of a vector's lanes
+template <int W>
+inline double sum(const Vec<W>& v) {
+  return stdx::reduce(v);
+}
+
+// W consecutive values from p (no alignment needed)
+template <int W>
+inline Vec<W> load(const double* p) {
+  return Vec<W>(p, stdx::element_aligned);
+}
+// Lanes [i, i + count) of a field, count <= kLanes; missing lanes repeat the last particle, so
+// they compute something finite that store() then drops.
+inline RealV load(const std::vector<double>& f, std::size_t i, int count) {
+  if (count == kLanes) return load<kLanes>(f.data() + i);
+  return RealV([&](auto l) { return f[i + std::min<int>(l, count - 1)]; });
+}
+inline void store(std::vector<double>& f, std::size_t i, int count, const RealV& v) {
+  if (count == kLanes) return v.copy_to(f.data() + i, stdx::element_aligned);
+  for (int l = 0; l < count; ++l) f[i + l] = v[l];
+}
+
+}  // namespace annsph::simd
