@@ -4,7 +4,7 @@ add_library(annsph_test_support INTERFACE)
 target_include_directories(annsph_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 add_executable(test_eos
-  eos/test_ann_net.cpp eos/test_ann_net_gradient.cpp eos/test_annp_format.cpp eos/test_ann_eos.cpp eos/test_inverse.cpp
+  eos/test_ann_net.cpp eos/test_ann_net_gradient.cpp eos/test_smooth_activation.cpp eos/test_annp_format.cpp eos/test_ann_eos.cpp eos/test_inverse.cpp
   eos/test_eos_query.cpp eos/test_eos_table.cpp eos/test_eos_query_hostile.cpp)
 target_link_libraries(test_eos PRIVATE annsph_eos annsph_test_support GTest::gtest_main)
 target_compile_definitions(test_eos PRIVATE EOS_QUERY_EXE="$<TARGET_FILE:eos-query>")

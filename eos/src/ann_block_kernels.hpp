@@ -20,6 +20,7 @@ namespace annsph::eos::detail {
 #endif
 
 constexpr int kBlock = 64;  // batched path: states per block (buffers stay in L1)
+constexpr double kLn2 = 0.69314718055994530942;
 
 // out[k][c] = (c < nbias ? b[k] : 0) + sum_m w[k][m] in[m][c], for cols columns, with
 // neuron-major blocks (row stride ld). Accumulators for kChunk columns are a local array, so
@@ -52,6 +53,23 @@ constexpr int kChunk = 16;
   for (int s = 0; s < kBlock; ++s) z[s] = std::max(z[s], kLeakySlope * z[s]);  // valid for slope < 1
 }
 
+// model.md eq. (26s): f = a z + (1 - a)(softplus(z) - ln 2), f' = a + (1 - a) sigma(z). softplus and
+// sigma from one exp(-|z|), which never overflows. sig (optional) receives sigma(z) for the
+// parameter Jacobian's reverse sweep (f'' = (1 - a) sigma (1 - sigma)).
+[[gnu::always_inline]] inline void leaky_softplus_block(double* __restrict z, double* __restrict tan, int nt,
+                                                        double* __restrict sig) {
+  using Arr = Eigen::Array<double, kBlock, 1>;
+  Eigen::Map<Arr> zv(z);
+  const Arr e = (-zv.abs()).exp();
+  const Arr inv = (1.0 + e).inverse();
+  const Arr s = (zv >= 0.0).select(inv, e * inv);
+  const Arr slope = kLeakySlope + (1.0 - kLeakySlope) * s;
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < kBlock; ++k) tan[t * kBlock + k] *= slope[k];
+  zv = kLeakySlope * zv + (1.0 - kLeakySlope) * (zv.max(0.0) + e.log1p() - kLn2);
+  if (sig) std::copy_n(s.data(), kBlock, sig);
+}
+
 [[gnu::always_inline]] inline void sigmoid_block(double* __restrict z, double* __restrict tan, int nt) {
   Eigen::Map<Eigen::Array<double, kBlock, 1>> zv(z);
   zv = (1.0 + (-zv).exp()).inverse();  // Eigen's vectorised exp
@@ -60,15 +78,18 @@ constexpr int kChunk = 16;
 }
 
 // One layer over a block: in -> out (both neuron-major, row stride ld, kBlock values then nt
-// tangent rows per neuron), activation applied in place.
+// tangent rows per neuron), activation applied in place. sig (optional, smooth hidden layers
+// only): kBlock values of sigma(z) per output neuron.
 [[gnu::always_inline]] inline void forward_layer_block(int nin, int nout, const double* __restrict w_rows,
                                                        const double* __restrict b, const double* __restrict in,
-                                                       double* __restrict out, int ld, int nt, bool last) {
+                                                       double* __restrict out, int ld, int nt, bool last,
+                                                       HiddenActivation hidden, double* __restrict sig = nullptr) {
   layer_block(nout, nin, w_rows, b, in, out, ld, ld, kBlock);
   for (int k = 0; k < nout; ++k) {
     double* z = out + static_cast<size_t>(k) * ld;
     if (last) sigmoid_block(z, z + kBlock, nt);
-    else leaky_block(z, z + kBlock, nt);
+    else if (hidden == HiddenActivation::kLeakyRelu) leaky_block(z, z + kBlock, nt);
+    else leaky_softplus_block(z, z + kBlock, nt, sig ? sig + static_cast<size_t>(k) * kBlock : nullptr);
   }
 }
 

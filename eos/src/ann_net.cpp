@@ -14,11 +14,30 @@ namespace {
 inline double leaky(double z) { return z >= 0 ? z : kLeakySlope * z; }
 inline double leaky_slope(double z) { return z >= 0 ? 1.0 : kLeakySlope; }
 inline double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+// model.md eq. (26s) and its slope, in the batched kernel's form (leaky_softplus_block)
+inline void leaky_softplus(double z, double& f, double& slope) {
+  const double e = std::exp(-std::fabs(z)), inv = 1.0 / (1.0 + e), s = z >= 0 ? inv : e * inv;
+  slope = kLeakySlope + (1.0 - kLeakySlope) * s;
+  f = kLeakySlope * z + (1.0 - kLeakySlope) * (std::max(z, 0.0) + std::log1p(e) - kLn2);
+}
 
 constexpr int kStackWidth = 64;  // scalar path keeps buffers on the stack up to this width
 constexpr int kStackInputs = 4;
 
 }  // namespace
+
+const char* hidden_activation_name(HiddenActivation a) {
+  return a == HiddenActivation::kLeakySoftplus ? "leaky_softplus" : "leaky_relu";
+}
+
+bool hidden_activation_from_name(const std::string& name, HiddenActivation& out) {
+  for (HiddenActivation a : {HiddenActivation::kLeakyRelu, HiddenActivation::kLeakySoftplus})
+    if (name == hidden_activation_name(a)) {
+      out = a;
+      return true;
+    }
+  return false;
+}
 
 namespace {
 
@@ -60,8 +79,8 @@ template <int NOUT>
 
 AnnNet::AnnNet(std::vector<int> sizes, std::vector<Eigen::MatrixXd> weights,
                std::vector<Eigen::VectorXd> biases, std::vector<Range> input_ranges,
-               std::vector<Range> output_ranges)
-    : sizes_(std::move(sizes)), weights_(std::move(weights)), biases_(std::move(biases)) {
+               std::vector<Range> output_ranges, HiddenActivation hidden)
+    : sizes_(std::move(sizes)), weights_(std::move(weights)), biases_(std::move(biases)), hidden_(hidden) {
   if (sizes_.size() < 2) throw InputError("ANN: need at least 2 layers (input and output)");
   for (size_t j = 0; j < sizes_.size(); ++j)
     if (sizes_[j] < 1) throw InputError("ANN: layer " + std::to_string(j + 1) + " has no neurons");
@@ -81,7 +100,7 @@ AnnNet::AnnNet(std::vector<int> sizes, std::vector<Eigen::MatrixXd> weights,
   set_ranges(std::move(input_ranges), std::move(output_ranges));
 }
 
-AnnNet AnnNet::zeros(const std::vector<int>& sizes) {
+AnnNet AnnNet::zeros(const std::vector<int>& sizes, HiddenActivation hidden) {
   std::vector<Eigen::MatrixXd> w;
   std::vector<Eigen::VectorXd> b;
   for (size_t j = 1; j < sizes.size(); ++j) {
@@ -89,7 +108,7 @@ AnnNet AnnNet::zeros(const std::vector<int>& sizes) {
     b.push_back(Eigen::VectorXd::Zero(sizes[j]));
   }
   return AnnNet(sizes, std::move(w), std::move(b), std::vector<Range>(sizes.front()),
-                std::vector<Range>(sizes.back()));
+                std::vector<Range>(sizes.back()), hidden);
 }
 
 void AnnNet::set_ranges(std::vector<Range> input_ranges, std::vector<Range> output_ranges) {
@@ -181,10 +200,17 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* ja
         nxt[k] = a;
         for (int i = 0; i < nt; ++i) tnxt[i * W + k] *= a * (1.0 - a);
       }
-    } else {
+    } else if (hidden_ == HiddenActivation::kLeakyRelu) {
       for (int i = 0; i < nt; ++i)
         for (int k = 0; k < nout; ++k) tnxt[i * W + k] *= leaky_slope(nxt[k]);
       for (int k = 0; k < nout; ++k) nxt[k] = leaky(nxt[k]);
+    } else {
+      for (int k = 0; k < nout; ++k) {
+        double f, sl;
+        leaky_softplus(nxt[k], f, sl);
+        nxt[k] = f;
+        for (int i = 0; i < nt; ++i) tnxt[i * W + k] *= sl;
+      }
     }
     std::swap(cur, nxt);
     std::swap(tcur, tnxt);
@@ -219,7 +245,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, d
     double* bufs[2] = {cur, nxt};
     for (int j = 0; j < nlayers; ++j)
       forward_layer_block(sizes_[j], sizes_[j + 1], packed_rows_[j].data(), biases_[j].data(), bufs[j % 2],
-                          bufs[(j + 1) % 2], ld, nt, j == nlayers - 1);
+                          bufs[(j + 1) % 2], ld, nt, j == nlayers - 1, hidden_);
     if (nlayers % 2) std::swap(cur, nxt);
     for (int o = 0; o < nL; ++o) {
       const double* row = cur + static_cast<size_t>(o) * ld;

@@ -1,7 +1,9 @@
 // Parameter derivatives of the net's values and input derivatives: the forward pass of
 // evaluate_batch (same kernels) keeping every layer's block, then one reverse sweep per
 // quantity through the tangent-augmented net. Hidden Leaky ReLU has zero second derivative
-// almost everywhere, so a tangent adjoint never feeds a value adjoint below the output layer.
+// almost everywhere, so there a tangent adjoint never feeds a value adjoint below the output
+// layer; the smooth hidden activation (model.md eq. (26s)) has f'' != 0, and its tangent
+// t = f'(z) t_z adds f''(z) t_z times the tangent's adjoint to the value's.
 #include <algorithm>
 #include <vector>
 
@@ -23,6 +25,10 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
   std::vector<double> store(static_cast<size_t>(nlayers + 1) * W * ld, 0.0);
   auto layer = [&](int j) { return store.data() + static_cast<size_t>(j) * W * ld; };
   std::vector<double> bar(static_cast<size_t>(W) * ld), abar(static_cast<size_t>(W) * ld);
+  const bool smooth = hidden_ == HiddenActivation::kLeakySoftplus;
+  // sigma(z) of every hidden neuron of layer j (index j, as layer(j)), smooth activation only
+  std::vector<double> sig_store(smooth ? static_cast<size_t>(nlayers + 1) * W * kBlock : 0);
+  auto sig = [&](int j) { return sig_store.data() + static_cast<size_t>(j) * W * kBlock; };
 
   for (int start = 0; start < n; start += kBlock) {
     const int nb = std::min(kBlock, n - start);
@@ -36,7 +42,7 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
     }
     for (int j = 0; j < nlayers; ++j)
       forward_layer_block(sizes_[j], sizes_[j + 1], packed_rows_[j].data(), biases_[j].data(), layer(j),
-                          layer(j + 1), ld, nt, j == nlayers - 1);
+                          layer(j + 1), ld, nt, j == nlayers - 1, hidden_, smooth ? sig(j + 1) : nullptr);
     const double* out = layer(nlayers);
     for (int o = 0; o < nL; ++o) {
       const double* row = out + static_cast<size_t>(o) * ld;
@@ -83,7 +89,7 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
           }
         }
         if (j == 0) break;
-        // adjoints of the layer below: W^T bar, then the Leaky ReLU slope of its activation
+        // adjoints of the layer below: W^T bar, then back through its activation
         const Eigen::MatrixXd& Wj = weights_[j];
         const int cols = ti < 0 ? kBlock : ld;
         for (int m = 0; m < nin; ++m) {
@@ -95,10 +101,28 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
             for (int c = 0; c < cols; ++c) am[c] += w * bk[c];
           }
           const double* act = in + static_cast<size_t>(m) * ld;
-          for (int s = 0; s < kBlock; ++s) {
-            const double sl = act[s] >= 0 ? 1.0 : kLeakySlope;
-            am[s] *= sl;
-            if (ti >= 0) am[kBlock * (1 + ti) + s] *= sl;
+          if (!smooth) {
+            for (int s = 0; s < kBlock; ++s) {
+              const double sl = act[s] >= 0 ? 1.0 : kLeakySlope;
+              am[s] *= sl;
+              if (ti >= 0) am[kBlock * (1 + ti) + s] *= sl;
+            }
+          } else {
+            // a = f(z), t = f'(z) t_z: z_bar = f' a_bar + f'' t_z t_bar, t_z_bar = f' t_bar, with
+            // f' = a + (1 - a) sigma, f'' = (1 - a) sigma (1 - sigma) and t_z = t / f' (f' >= a > 0)
+            const double* sg = sig(j) + static_cast<size_t>(m) * kBlock;
+            for (int s = 0; s < kBlock; ++s) {
+              const double sl = kLeakySlope + (1.0 - kLeakySlope) * sg[s];
+              if (ti >= 0) {
+                const double curv = (1.0 - kLeakySlope) * sg[s] * (1.0 - sg[s]);
+                const double tz = act[kBlock * (1 + ti) + s] / sl;
+                double& tb = am[kBlock * (1 + ti) + s];
+                am[s] = sl * am[s] + curv * tz * tb;
+                tb *= sl;
+              } else {
+                am[s] *= sl;
+              }
+            }
           }
           if (ti >= 0)  // only tangent ti is live; the others stay zero
             for (int t = 0; t < nt; ++t)

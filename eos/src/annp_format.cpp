@@ -15,6 +15,10 @@ namespace annsph::eos {
 const char* const kAnnpUnitsLine =
     "annsph Cu.EOS.ANNp v1; inputs: rho [kg/m^3], E [J/kg from the static 0 K zero-pressure "
     "crystal]; outputs: P [Pa], T [K], K [Pa]; hidden: leaky ReLU 0.01, output: sigmoid";
+const char* const kAnnpUnitsLineSmooth =
+    "annsph Cu.EOS.ANNp v1; inputs: rho [kg/m^3], E [J/kg from the static 0 K zero-pressure "
+    "crystal]; outputs: P [Pa], T [K], K [Pa]; hidden: leaky softplus 0.01 (see the last line), output: sigmoid";
+const char* const kAnnpActivationKey = "hidden_activation";
 
 namespace {
 
@@ -180,10 +184,27 @@ AnnNet read_annp(std::istream& in, const std::string& name) {
     if (!(v[0] < v[1])) src.fail("expected min < max for " + what + ", found " + line);
     (is_in ? in_r : out_r).push_back({v[0], v[1]});
   }
-  while (src.next(line))
-    if (!LineSource::is_blank(line)) src.fail("unexpected content after the last min/max line: '" + line + "'");
+  // annsph's extension (model.md §7.4): an optional marker line "hidden_activation NAME" after the
+  // min/max lines. No marker: the article's Leaky ReLU. A reader without the extension stops at
+  // the marker with an error instead of evaluating the wrong function.
+  HiddenActivation hidden = HiddenActivation::kLeakyRelu;
+  bool marked = false;
+  while (src.next(line)) {
+    if (LineSource::is_blank(line)) continue;
+    std::istringstream ls(line);
+    std::string key, value, more;
+    ls >> key;
+    if (key != kAnnpActivationKey) src.fail("unexpected content after the last min/max line: '" + line + "'");
+    if (marked) src.fail(std::string("a second '") + kAnnpActivationKey + "' line");
+    if (!(ls >> value) || (ls >> more))
+      src.fail(std::string("expected '") + kAnnpActivationKey + " NAME' (one name), found '" + line + "'");
+    if (!hidden_activation_from_name(value, hidden))
+      src.fail("unknown hidden activation '" + value + "' (known: " + hidden_activation_name(HiddenActivation::kLeakyRelu) +
+               ", " + hidden_activation_name(HiddenActivation::kLeakySoftplus) + ")");
+    marked = true;
+  }
 
-  return AnnNet(std::move(sizes), std::move(weights), std::move(biases), std::move(in_r), std::move(out_r));
+  return AnnNet(std::move(sizes), std::move(weights), std::move(biases), std::move(in_r), std::move(out_r), hidden);
 }
 
 AnnNet read_annp_file(const std::string& path) {
@@ -200,7 +221,9 @@ void put(std::ostream& out, double v) {
 }
 }  // namespace
 
-void write_annp(std::ostream& out, const AnnNet& net, const std::string& line3) {
+void write_annp(std::ostream& out, const AnnNet& net, const std::string& line3_in) {
+  const bool leaky = net.hidden_activation() == HiddenActivation::kLeakyRelu;
+  const std::string line3 = !line3_in.empty() ? line3_in : leaky ? kAnnpUnitsLine : kAnnpUnitsLineSmooth;
   if (line3.find('\n') != std::string::npos) throw InputError("ANNp line 3 must be a single line");
   out << net.layers() << '\n';
   for (int j = 0; j < net.layers(); ++j) out << (j ? " " : "") << net.sizes()[j];
@@ -233,6 +256,8 @@ void write_annp(std::ostream& out, const AnnNet& net, const std::string& line3) 
       put(out, r.max);
       out << '\n';
     }
+  // the article's function is written as the article's file, byte for byte; any other is marked
+  if (!leaky) out << kAnnpActivationKey << ' ' << hidden_activation_name(net.hidden_activation()) << '\n';
 }
 
 void write_annp_file(const std::string& path, const AnnNet& net, const std::string& line3) {

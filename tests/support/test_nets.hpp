@@ -19,14 +19,17 @@ namespace annsph::test {
 inline std::vector<eos::Range> eos_inputs() { return {{7000, 10000}, {-2e5, 1.5e6}}; }
 inline std::vector<eos::Range> eos_outputs() { return {{-2e10, 1.2e11}, {50, 1200}, {5e10, 6e11}}; }
 
-inline eos::AnnNet random_eos_net(std::uint64_t seed, std::vector<int> sizes = {2, 16, 16, 16, 16, 3}) {
+inline eos::AnnNet random_eos_net(std::uint64_t seed, std::vector<int> sizes = {2, 16, 16, 16, 16, 3},
+                                  eos::HiddenActivation hidden = eos::HiddenActivation::kLeakyRelu) {
   std::vector<eos::Range> in, out;
   for (int i = 0; i < sizes.front(); ++i) in.push_back(i < 2 ? eos_inputs()[i] : eos::Range{-1.0, 1.0 + i});
   for (int o = 0; o < sizes.back(); ++o) out.push_back(o < 3 ? eos_outputs()[o] : eos::Range{0.0, 1.0 + o});
-  return eos::random_net(sizes, seed, in, out, 0.3);
+  eos::AnnNet net = eos::random_net(sizes, seed, in, out, 0.3);
+  net.set_hidden_activation(hidden);
+  return net;
 }
 
-// Independent evaluation of model.md eqs. (25)-(27): naive loops in long double, straight from the text.
+// Independent evaluation of model.md eqs. (25)-(27) (or (26s)): naive loops in long double, straight from the text.
 inline std::vector<long double> reference_eval(const eos::AnnNet& net, const std::vector<double>& x) {
   std::vector<long double> z(x.size());
   for (size_t i = 0; i < x.size(); ++i)
@@ -39,7 +42,8 @@ inline std::vector<long double> reference_eval(const eos::AnnNet& net, const std
       long double a = net.biases(j)[k];
       for (int m = 0; m < w.cols(); ++m) a += (long double)w(k, m) * z[m];
       if (j + 2 == net.layers()) nz[k] = 1.0L / (1.0L + std::exp(-a));
-      else nz[k] = a >= 0 ? a : 0.01L * a;
+      else if (net.hidden_activation() == eos::HiddenActivation::kLeakyRelu) nz[k] = a >= 0 ? a : 0.01L * a;
+      else nz[k] = 0.01L * a + 0.99L * (std::log1p(std::exp(a)) - std::log(2.0L));  // model.md eq. (26s)
     }
     z = nz;
   }

@@ -170,6 +170,40 @@ TEST(EosTrainOptimisers, AdamAndLbfgsAlsoFit) {
   }
 }
 
+// The opt-in smooth hidden activation (model.md eq. (26s)): the config key reaches the file's
+// marker and the sidecar, every reader evaluates it, and a bad name is refused naming the key.
+TEST(EosTrainSmooth, HiddenActivationKeyReachesTheFile) {
+  const auto dir = temp_dir("train_smooth");
+  const std::string data = (dir / "d.h5").string();
+  {
+    auto f = h5::File::create(data);
+    write_isotherms(f, "/dataset", SyntheticEos(), {100, 500, 900}, 100);
+  }
+  CommandResult r;
+  const std::string out = train(dir, data,
+                                R"({"architecture": [2, 8, 8, 3], "hidden_activation": "leaky_softplus",)"
+                                R"( "max_iterations": 60, "max_seconds": 10, "patience": 60,)"
+                                R"( "physics": {"k_consistency": 0.3, "stability": 10, "grueneisen": 0, "warmup_iterations": 20}})",
+                                r);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("hidden leaky_softplus"), std::string::npos) << r.output;
+  const eos::AnnEos eos = eos::AnnEos::load(out);
+  EXPECT_EQ(eos.net().hidden_activation(), eos::HiddenActivation::kLeakySoftplus);
+  const auto sc = nlohmann::json::parse(std::ifstream(out + ".json"));
+  EXPECT_EQ(sc["provenance"]["hidden_activation"].get<std::string>(), "leaky_softplus");
+  EXPECT_LT(sc["errors"]["train"]["P"]["mean"].get<double>(), 0.05);
+  // eos-query evaluates the smooth net as the library does
+  const auto q = run(std::string(EOS_QUERY_EXE) + " --eos " + out + " --rho 8900 --E 2e5 --policy clamp --json");
+  ASSERT_EQ(q.code, 0) << q.output;
+  const eos::EosState st = eos::AnnEos::load(out, eos::RangePolicy::Clamp).evaluate(8900, 2e5);
+  EXPECT_NEAR(nlohmann::json::parse(q.output)["P_Pa"].get<double>(), st.P, 1e-9 * std::fabs(st.P) + 1);
+
+  train(dir, data, R"({"hidden_activation": "softplus"})", r);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/hidden_activation"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
 TEST_F(EosTrain, TrainingSetFromANewerMdStageIsRefusedNamingTheAttribute) {
   const std::string p = (*dir / "newer.h5").string();
   {

@@ -84,11 +84,13 @@ PhysicsSpec random_physics(int m, std::uint64_t seed) {
 }
 }  // namespace
 
-TEST(Objective, PhysicsResidualsAndTheirJacobianMatchFiniteDifferences) {
-  const auto net = test::random_eos_net(7, {2, 8, 8, 3});
+class ObjectiveActivation : public ::testing::TestWithParam<eos::HiddenActivation> {};
+
+TEST_P(ObjectiveActivation, PhysicsResidualsAndTheirJacobianMatchFiniteDifferences) {
+  const auto net = test::random_eos_net(7, {2, 8, 8, 3}, GetParam());
   PhysicsSpec ps = random_physics(40, 3);
   ps.k_scale = 1e15;  // margin far above this net's slopes: every dP/drho penalty row is active
-  const Objective obj(net.sizes(), Eigen::Vector3d(1.0, 0.5, 2.0), ps);
+  const Objective obj(net.sizes(), Eigen::Vector3d(1.0, 0.5, 2.0), ps, GetParam());
   const Batch b = random_batch(30, 4);
   const Eigen::VectorXd p = net.parameters();
   Eigen::VectorXd r, r0;
@@ -123,6 +125,10 @@ TEST(Objective, PhysicsResidualsAndTheirJacobianMatchFiniteDifferences) {
   }
   for (int t = 0; t < kTermCount; ++t) EXPECT_GT(checked[t], 20) << term_name(t);
 }
+
+INSTANTIATE_TEST_SUITE_P(Hidden, ObjectiveActivation,
+                         ::testing::Values(eos::HiddenActivation::kLeakyRelu, eos::HiddenActivation::kLeakySoftplus),
+                         [](const auto& info) { return std::string(eos::hidden_activation_name(info.param)); });
 
 TEST(Objective, StabilityPenaltyIsOneSided) {
   const auto net = test::random_eos_net(9, {2, 8, 8, 3});

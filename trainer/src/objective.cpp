@@ -16,8 +16,8 @@ constexpr int kQ = 9;  // per state: P, T, K, then dP/drho, dP/dE, dT/drho, dT/d
 enum { yP = 0, yT, yK, jPr, jPE, jTr, jTE };
 
 // The net with unit ranges: it maps normalised inputs to normalised outputs.
-eos::AnnNet unit_net(const std::vector<int>& sizes, const VectorXd& p) {
-  eos::AnnNet net = eos::AnnNet::zeros(sizes);
+eos::AnnNet unit_net(const std::vector<int>& sizes, const VectorXd& p, eos::HiddenActivation hidden) {
+  eos::AnnNet net = eos::AnnNet::zeros(sizes, hidden);
   net.set_parameters(p);
   return net;
 }
@@ -56,15 +56,16 @@ struct Res {
 };
 }  // namespace
 
-Objective::Objective(std::vector<int> sizes, VectorXd output_weights, PhysicsSpec physics)
-    : sizes_(std::move(sizes)), w_(std::move(output_weights)), phys_(std::move(physics)) {
+Objective::Objective(std::vector<int> sizes, VectorXd output_weights, PhysicsSpec physics,
+                     eos::HiddenActivation hidden)
+    : sizes_(std::move(sizes)), w_(std::move(output_weights)), phys_(std::move(physics)), hidden_(hidden) {
   for (size_t l = 1; l < sizes_.size(); ++l) nparams_ += sizes_[l] * sizes_[l - 1] + sizes_[l];
   if (phys_.in.empty()) phys_.in.assign(2, eos::Range{0, 1});
   if (phys_.out.empty()) phys_.out.assign(3, eos::Range{0, 1});
 }
 
 MatrixXd Objective::predict(const VectorXd& p, const MatrixXd& X) const {
-  const Eval e = evaluate(unit_net(sizes_, p), X, false);
+  const Eval e = evaluate(unit_net(sizes_, p, hidden_), X, false);
   MatrixXd Z(3, e.n);
   for (int o = 0; o < 3; ++o)
     for (long s = 0; s < e.n; ++s) Z(o, s) = e.at(o, s);
@@ -75,7 +76,7 @@ MatrixXd Objective::predict(const VectorXd& p, const MatrixXd& X) const {
 // data points then at the collocation points, Grueneisen at its points. Inactive rows stay in
 // place as zeros so that the layout never depends on p.
 void Objective::assemble(const VectorXd& p, const Batch& b, VectorXd& r, MatrixXd* J, std::vector<int>* term) const {
-  const eos::AnnNet net = unit_net(sizes_, p);
+  const eos::AnnNet net = unit_net(sizes_, p, hidden_);
   const bool with_k = phys_.w_k > 0, with_s = phys_.w_stability > 0, with_g = phys_.w_grueneisen > 0 && phys_.gamma_points.cols() > 0;
   const long n = b.n(), m = (with_k || with_s) ? phys_.collocation.cols() : 0, g = with_g ? phys_.gamma_points.cols() : 0;
   const long nk = (with_k || with_s) ? n + m : 0;

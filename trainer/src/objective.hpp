@@ -35,8 +35,10 @@ inline constexpr double kStabilityMargin = 0.01;
 
 class Objective {
  public:
-  Objective(std::vector<int> sizes, Eigen::VectorXd output_weights, PhysicsSpec physics = {});
+  Objective(std::vector<int> sizes, Eigen::VectorXd output_weights, PhysicsSpec physics = {},
+            eos::HiddenActivation hidden = eos::HiddenActivation::kLeakyRelu);
   int parameter_count() const { return nparams_; }
+  eos::HiddenActivation hidden_activation() const { return hidden_; }
   const std::vector<int>& sizes() const { return sizes_; }
   const PhysicsSpec& physics() const { return phys_; }
 
@@ -57,6 +59,7 @@ class Objective {
   std::vector<int> sizes_;
   Eigen::VectorXd w_;
   PhysicsSpec phys_;
+  eos::HiddenActivation hidden_;
   int nparams_ = 0;
 };
 

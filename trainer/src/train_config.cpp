@@ -7,7 +7,7 @@ namespace annsph::trainer {
 
 TrainConfig train_config_from_json(const nlohmann::json& j, const std::string& name) {
   const JsonReader r(j, name);
-  r.reject_unknown({"description", "architecture", "optimizer", "seed", "restarts", "heldout_fraction",
+  r.reject_unknown({"description", "architecture", "hidden_activation", "optimizer", "seed", "restarts", "heldout_fraction",
                     "output_padding", "output_weights", "max_iterations", "max_seconds", "patience",
                     "target_mean_error", "adam", "lm", "heldout_temperatures_K", "physics", "collocation"});
   TrainConfig c;
@@ -21,6 +21,11 @@ TrainConfig train_config_from_json(const nlohmann::json& j, const std::string& n
     }
     if (c.architecture.size() < 2 || c.architecture.front() != 2 || c.architecture.back() != 3)
       r.fail("architecture", "layer sizes starting with 2 inputs (rho, E) and ending with 3 outputs (P, T, K)");
+  }
+  {
+    const std::string name = r.one_of("hidden_activation", {"leaky_relu", "leaky_softplus"},
+                                      eos::hidden_activation_name(c.hidden_activation));
+    eos::hidden_activation_from_name(name, c.hidden_activation);
   }
   c.optimizer = r.one_of("optimizer", {"lm", "lbfgs", "adam"}, c.optimizer);
   c.seed = static_cast<std::uint64_t>(r.integer("seed", 0, 2000000000, static_cast<long>(c.seed)));

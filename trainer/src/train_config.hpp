@@ -5,10 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "annsph/eos/ann_net.hpp"
+
 namespace annsph::trainer {
 
 struct TrainConfig {
   std::vector<int> architecture{2, 16, 16, 16, 16, 3};
+  // hidden layers' transfer function: the article's Leaky ReLU, or opt-in the smooth
+  // "leaky_softplus" (model.md eq. (26s), §11 D11); the EOS file marks the latter
+  eos::HiddenActivation hidden_activation = eos::HiddenActivation::kLeakyRelu;
   std::string optimizer = "lm";  // "lm" | "lbfgs" | "adam"; LM chosen by measurement (README)
   std::uint64_t seed = 1;
   int restarts = 1;              // independent seeds; the best on the held-out split is kept

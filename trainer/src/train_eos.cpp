@@ -54,10 +54,11 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
   }
   const Batch val = data.test.size() ? normalise(data.test, nz) : Batch{};
   const Objective obj(cfg.architecture, Eigen::Map<const Eigen::VectorXd>(cfg.output_weights.data(), 3),
-                      physics_spec(data, nz));
+                      physics_spec(data, nz), cfg.hidden_activation);
   PhysicsSpec none = obj.physics();
   none.w_k = none.w_stability = none.w_grueneisen = 0;
-  const Objective values_only(cfg.architecture, Eigen::Map<const Eigen::VectorXd>(cfg.output_weights.data(), 3), none);
+  const Objective values_only(cfg.architecture, Eigen::Map<const Eigen::VectorXd>(cfg.output_weights.data(), 3), none,
+                              cfg.hidden_activation);
   if (train.n() < obj.parameter_count())
     throw InputError("training set: " + std::to_string(train.n()) + " training pairs for " +
                      std::to_string(obj.parameter_count()) + " parameters; need at least as many pairs as parameters");
@@ -88,7 +89,7 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
       run(obj, p0);
     }
   }
-  TrainResult res{eos::AnnNet::zeros(cfg.architecture), nz, {}, {}, {}, data.test.size() > 0, mon.curve(),
+  TrainResult res{eos::AnnNet::zeros(cfg.architecture, cfg.hidden_activation), nz, {}, {}, {}, data.test.size() > 0, mon.curve(),
                   mon.elapsed_s(), train.n(), held.n(), val.n()};
   res.net.set_ranges(nz.in, nz.out);
   res.net.set_parameters(mon.best());

@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
                 td.gamma.size(), td.gamma_source.empty() ? "-" : td.gamma_source.c_str());
     std::printf("eos-train: net");
     for (int s : cfg.architecture) std::printf(" %d", s);
-    std::printf(", optimiser %s, %d restart(s)\n", cfg.optimizer.c_str(), cfg.restarts);
+    std::printf(", hidden %s, optimiser %s, %d restart(s)\n", eos::hidden_activation_name(cfg.hidden_activation),
+                cfg.optimizer.c_str(), cfg.restarts);
     double last_print = -1e9;
     const auto on_row = [&](const CurveRow& r) {
       if (r.wall_s - last_print < 2.0 && r.iteration % 50) return;
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
     sc.provenance["config"] = cfg.source;
     sc.provenance["seed"] = cfg.seed;
     sc.provenance["optimizer"] = cfg.optimizer;
+    sc.provenance["hidden_activation"] = eos::hidden_activation_name(cfg.hidden_activation);
     sc.provenance["pairs"] = {{"train", res.train_pairs}, {"heldout", res.heldout_pairs}, {"validation", res.validation_pairs}};
     sc.provenance["wall_s"] = res.wall_s;
     sc.provenance["learning_curve"] = curve;

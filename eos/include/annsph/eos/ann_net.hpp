@@ -1,15 +1,27 @@
 #pragma once
 // A fully connected feed-forward net of any layer sizes as model.md §7 defines it:
 // Leaky ReLU (slope 0.01) hidden layers, sigmoid output layer, min-max normalisation of
-// inputs and outputs (model.md eqs. (25)-(27)). Value type: copyable, immutable once built except through
+// inputs and outputs (model.md eqs. (25)-(27)); opt-in, a smooth hidden activation with the same
+// asymptotic slopes (model.md eq. (26s), §11 D11), which the EOS file marks (model.md §7.4). Value type: copyable, immutable once built except through
 // parameters(), which the trainer uses; the trainer, eos-query and the solver all evaluate
 // through this one class, so they can never disagree.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace annsph::eos {
 
 inline constexpr double kLeakySlope = 0.01;
+
+// The hidden layers' transfer function. kLeakyRelu is the article's eq. (26); kLeakySoftplus is
+// f(z) = a z + (1 - a) (ln(1 + e^z) - ln 2), a = kLeakySlope (model.md eq. (26s)): slopes a and 1
+// far below and above 0 like eq. (26), f(0) = 0, but with continuous derivatives of every order, so
+// dP/drho and dP/dE do not jump between linear regions.
+enum class HiddenActivation { kLeakyRelu, kLeakySoftplus };
+// The names used by the EOS file's marker and the trainer's config ("leaky_relu", "leaky_softplus").
+const char* hidden_activation_name(HiddenActivation a);
+// false if `name` is not one of them.
+bool hidden_activation_from_name(const std::string& name, HiddenActivation& out);
 
 struct Range {
   double min = 0, max = 1;
@@ -24,10 +36,13 @@ class AnnNet {
   // biases[j] has N(j+2) entries. Throws InputError on inconsistent shapes or ranges.
   AnnNet(std::vector<int> sizes, std::vector<Eigen::MatrixXd> weights,
          std::vector<Eigen::VectorXd> biases, std::vector<Range> input_ranges,
-         std::vector<Range> output_ranges);
+         std::vector<Range> output_ranges, HiddenActivation hidden = HiddenActivation::kLeakyRelu);
 
   // All weights and biases zero, ranges [0,1]: a shape for the trainer to fill.
-  static AnnNet zeros(const std::vector<int>& sizes);
+  static AnnNet zeros(const std::vector<int>& sizes, HiddenActivation hidden = HiddenActivation::kLeakyRelu);
+
+  HiddenActivation hidden_activation() const { return hidden_; }
+  void set_hidden_activation(HiddenActivation a) { hidden_ = a; }
 
   int layers() const { return static_cast<int>(sizes_.size()); }
   const std::vector<int>& sizes() const { return sizes_; }
@@ -70,6 +85,7 @@ class AnnNet {
   std::vector<Range> in_range_, out_range_;
   std::vector<std::vector<double>> packed_rows_;  // row-major copies for the batched kernel
   int max_width_ = 0;
+  HiddenActivation hidden_ = HiddenActivation::kLeakyRelu;
 };
 
 }  // namespace annsph::eos

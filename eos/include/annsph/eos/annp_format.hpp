@@ -10,6 +10,9 @@
 //   biases   layer j = 2..L: all N_j biases of the layer on one line; empty line after each layer
 //   one label line ("min max ...")
 //   N1 + NL lines "min max": inputs (rho, E) then outputs (P, T, K)
+//   only for a net with a hidden activation other than the article's Leaky ReLU: one line
+//   "hidden_activation NAME" (annsph's extension, model.md §7.4); no such line = Leaky ReLU, an
+//   unknown NAME is a FILE:LINE error
 // Numbers are printed with %.17g so that reading back gives the same doubles bit for bit.
 //
 // The reader accepts any whitespace, blank lines anywhere between sections, a layer's biases on
@@ -21,16 +24,18 @@
 
 namespace annsph::eos {
 
-// The units line we write as line 3 (and assume when a file has no sidecar).
+// The units line we write as line 3 (and assume when a file has no sidecar); ...Smooth for a net
+// with the smooth hidden activation.
 extern const char* const kAnnpUnitsLine;
+extern const char* const kAnnpUnitsLineSmooth;
 
 // `name` appears in error messages ("FILE:LINE: expected ...").
 AnnNet read_annp(std::istream& in, const std::string& name);
 AnnNet read_annp_file(const std::string& path);
 
-void write_annp(std::ostream& out, const AnnNet& net, const std::string& line3 = kAnnpUnitsLine);
+// line3 empty: the units line that names the net's hidden activation.
+void write_annp(std::ostream& out, const AnnNet& net, const std::string& line3 = "");
 // Atomic: the old file survives a failed write.
-void write_annp_file(const std::string& path, const AnnNet& net,
-                     const std::string& line3 = kAnnpUnitsLine);
+void write_annp_file(const std::string& path, const AnnNet& net, const std::string& line3 = "");
 
 }  // namespace annsph::eos
