@@ -66,7 +66,9 @@ constexpr int kChunk = 16;
   const Arr slope = kLeakySlope + (1.0 - kLeakySlope) * s;
   for (int t = 0; t < nt; ++t)
     for (int k = 0; k < kBlock; ++k) tan[t * kBlock + k] *= slope[k];
-  zv = kLeakySlope * zv + (1.0 - kLeakySlope) * (zv.max(0.0) + e.log1p() - kLn2);
+  // log(1 + e) rather than log1p(e): Eigen vectorises log for doubles but not log1p, and with
+  // e in (0, 1] the rounding of 1 + e costs at most 1.2e-16 in absolute terms
+  zv = kLeakySlope * zv + (1.0 - kLeakySlope) * (zv.max(0.0) + (1.0 + e).log() - kLn2);
   if (sig) std::copy_n(s.data(), kBlock, sig);
 }
 

@@ -87,15 +87,22 @@ PhysicsSpec random_physics(int m, std::uint64_t seed) {
 class ObjectiveActivation : public ::testing::TestWithParam<eos::HiddenActivation> {};
 
 TEST_P(ObjectiveActivation, PhysicsResidualsAndTheirJacobianMatchFiniteDifferences) {
-  const auto net = test::random_eos_net(7, {2, 8, 8, 3}, GetParam());
   PhysicsSpec ps = random_physics(40, 3);
   ps.k_scale = 1e15;  // margin far above this net's slopes: every dP/drho penalty row is active
-  const Objective obj(net.sizes(), Eigen::Vector3d(1.0, 0.5, 2.0), ps, GetParam());
+  const Objective obj({2, 8, 8, 3}, Eigen::Vector3d(1.0, 0.5, 2.0), ps, GetParam());
   const Batch b = random_batch(30, 4);
-  const Eigen::VectorXd p = net.parameters();
-  Eigen::VectorXd r, r0;
+  // the first seed from 7 on whose random net has dT/dE > 0 at a few points (the K rows are
+  // live only there): a net with T falling in E everywhere would leave that term untested
+  Eigen::VectorXd r, r0, p;
   Eigen::MatrixXd J;
   std::vector<int> term;
+  for (std::uint64_t seed = 7; seed < 40; ++seed) {
+    p = test::random_eos_net(seed, {2, 8, 8, 3}, GetParam()).parameters();
+    obj.residuals(p, b, r0, &term);
+    long k_live = 0;
+    for (long k = 0; k < r0.size(); ++k) k_live += term[k] == kKConsistency && r0[k] != 0;
+    if (k_live > 10) break;
+  }
   obj.residuals_and_jacobian(p, b, r, J);
   obj.residuals(p, b, r0, &term);
   ASSERT_EQ(r.size(), r0.size());

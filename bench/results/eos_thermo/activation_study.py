@@ -2,7 +2,7 @@
 """Hidden activation x thermodynamic terms: train each combination on one md data set, check each.
 
   activation_study.py --data DATA.h5 --preset trainer/presets/quick.json --bin build/bin --out DIR
-                      [--iterations N] [--seconds S] [--only leaky_relu:on,...]
+                      [--iterations N] [--seconds S] [--seed N] [--restarts N] [--only leaky_relu:on,...]
 
 For every (hidden_activation, physics on/off) it writes DIR/<act>_<on|off>/{cfg.json, Cu.EOS.ANNp,
 train.log, check.json}, then DIR/study.json and DIR/study.md (the table). The preset's keys are kept
@@ -26,6 +26,10 @@ def run_one(args, act, phys, outdir):
     cfg = json.load(open(args.preset))
     cfg["description"] = f"activation study: {act}, physics {'on' if phys else 'off'} (from {os.path.basename(args.preset)})"
     cfg["hidden_activation"] = act
+    if args.seed is not None:
+        cfg["seed"] = args.seed
+    if args.restarts is not None:
+        cfg["restarts"] = args.restarts
     cfg["physics"] = dict(json.loads(args.physics)) if phys else {"k_consistency": 0, "stability": 0, "grueneisen": 0}
     # physics on: a values-only warm-up, then args.iterations with every term; off: the same total
     warm = cfg["physics"].get("warmup_iterations", 100)
@@ -51,7 +55,7 @@ def run_one(args, act, phys, outdir):
     sc = json.load(open(eos + ".json"))
     c = json.load(open(check))
     curve = [l for l in open(eos + ".curve.csv") if l[0].isdigit()]
-    return {"activation": act, "physics": phys, "wall_s": wall, "iterations": len(curve),
+    return {"activation": act, "physics": phys, "seed": cfg["seed"], "wall_s": wall, "iterations": len(curve),
             "test": sc["errors"].get("test"), "test_T": sc["errors"].get("test_temperatures_K"),
             "heldout": sc["errors"]["heldout"], "train": sc["errors"]["train"],
             "folds": c["folds"], "negative_cv": c["negative_heat_capacity"], "states": c["states"],
@@ -86,6 +90,8 @@ def main():
     ap.add_argument("--seconds", type=float, default=1800)
     ap.add_argument("--patience", type=int, default=100)
     ap.add_argument("--physics", default='{"k_consistency": 0.3, "stability": 10, "grueneisen": 0.3}')
+    ap.add_argument("--seed", type=int, default=None, help="override the preset's seed")
+    ap.add_argument("--restarts", type=int, default=None, help="override the preset's restarts")
     ap.add_argument("--only", default="", help="comma-separated act:on|off to run (default: all four)")
     args = ap.parse_args()
     combos = [(a, p) for a in ACTS for p in (False, True)]
