@@ -89,6 +89,12 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
       run(obj, p0);
     }
   }
+  if (mon.wall_clock_stops() > 0)
+    std::fprintf(stderr,
+                 "eos-train: warning: %d training phase(s) stopped by the wall-clock limit (max_seconds %g s) before "
+                 "max_iterations %d: this fit depends on the machine's speed and load and will not be reproduced "
+                 "elsewhere; raise max_seconds or lower max_iterations for a reproducible fit\n",
+                 mon.wall_clock_stops(), cfg.max_seconds, cfg.max_iterations);
   TrainResult res{eos::AnnNet::zeros(cfg.architecture, cfg.hidden_activation), nz, {}, {}, {}, data.test.size() > 0, mon.curve(),
                   mon.elapsed_s(), train.n(), held.n(), val.n()};
   res.net.set_ranges(nz.in, nz.out);

@@ -71,8 +71,11 @@ bool TrainingMonitor::record(int phase_iteration, double loss, const Eigen::Vect
   }
   const double restart_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - restart_t0_).count();
   const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_t0_).count();
-  return phase_iteration >= phase_max_ || phase_s >= phase_max_s_ || restart_s >= cfg_.max_seconds || since_best_ >= cfg_.patience ||
-         (cfg_.target_mean_error > 0 && s <= cfg_.target_mean_error) || !std::isfinite(loss);
+  const bool other = phase_iteration >= phase_max_ || since_best_ >= cfg_.patience ||
+                     (cfg_.target_mean_error > 0 && s <= cfg_.target_mean_error) || !std::isfinite(loss);
+  const bool clock = phase_s >= phase_max_s_ || restart_s >= cfg_.max_seconds;
+  if (clock && !other) ++wall_clock_stops_;
+  return other || clock;
 }
 
 }  // namespace annsph::trainer

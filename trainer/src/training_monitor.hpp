@@ -47,6 +47,9 @@ class TrainingMonitor {
   double best_score() const { return best_score_; }
   const std::vector<CurveRow>& curve() const { return curve_; }
   double elapsed_s() const;
+  // Phases stopped by a wall-clock limit (max_seconds) rather than by iterations, patience or target:
+  // their result depends on the machine's speed and load.
+  int wall_clock_stops() const { return wall_clock_stops_; }
 
  private:
   double score(const CurveRow& r) const;  // held-out mean error, or training when there is no split
@@ -56,6 +59,7 @@ class TrainingMonitor {
   const TrainConfig& cfg_;
   std::function<void(const CurveRow&)> on_row_;
   std::chrono::steady_clock::time_point t0_, restart_t0_;
+  int wall_clock_stops_ = 0;
   int restart_ = 0, since_best_ = 0, offset_ = 0, last_iteration_ = 0, phase_max_ = 0;
   bool eligible_ = true;
   double phase_max_s_ = 1e300;
