@@ -42,23 +42,39 @@ std::string utc_timestamp() {
   return ss.str();
 }
 
+namespace {
+struct Sha256 {
+  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
+  Sha256() { EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr); }
+  ~Sha256() { EVP_MD_CTX_free(ctx); }
+  void add(const char* p, std::size_t n) { EVP_DigestUpdate(ctx, p, n); }
+  std::string hex() {
+    unsigned char md[EVP_MAX_MD_SIZE];
+    unsigned int len = 0;
+    EVP_DigestFinal_ex(ctx, md, &len);
+    std::ostringstream h;
+    for (unsigned i = 0; i < len; ++i) h << std::hex << std::setw(2) << std::setfill('0') << int(md[i]);
+    return h.str();
+  }
+};
+}  // namespace
+
 std::string sha256_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open to compute its checksum");
-  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
-  EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
+  Sha256 h;
   char buf[1 << 16];
   while (in) {
     in.read(buf, sizeof(buf));
-    EVP_DigestUpdate(ctx, buf, static_cast<size_t>(in.gcount()));
+    h.add(buf, static_cast<std::size_t>(in.gcount()));
   }
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_DigestFinal_ex(ctx, md, &len);
-  EVP_MD_CTX_free(ctx);
-  std::ostringstream hex;
-  for (unsigned i = 0; i < len; ++i) hex << std::hex << std::setw(2) << std::setfill('0') << int(md[i]);
-  return hex.str();
+  return h.hex();
+}
+
+std::string sha256_text(const std::string& text) {
+  Sha256 h;
+  h.add(text.data(), text.size());
+  return h.hex();
 }
 
 nlohmann::json provenance_record(const std::string& tool) {

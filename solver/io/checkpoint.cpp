@@ -1,5 +1,7 @@
 #include "checkpoint.hpp"
 
+#include <cmath>
+
 #include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
 #include "annsph/common/hdf5_io.hpp"
@@ -27,6 +29,13 @@ std::vector<Named> fields(sph::Particles& p, material::Material& m, sph::Tensor&
   for (size_t k = 0; k < st.size(); ++k) v.push_back({"material/" + names[k], st[k], "SI"});
   return v;
 }
+// The EOS's answers at its last evaluation (the start of the last step): a restart restores them
+// rather than evaluating again, so that every output of a resumed run (the diagnostics' temperature
+// too) is the unsplit run's; K and c are evaluated again before the next step uses them. A
+// checkpoint without them is evaluated on restore.
+std::vector<Named> eos_fields(sph::Particles& p) {
+  return {{"P", &p.P, "Pa"}, {"T", &p.T, "K"}};
+}
 
 void write_state(h5::File& f, const run::RunState& s) {
   f.set_attr("/", "time_s", s.clock.time);
@@ -45,31 +54,59 @@ void write_state(h5::File& f, const run::RunState& s) {
   f.set_attr("/", "peak_temperature_K", s.stats.peak_temperature);
 }
 
-// Checkpoints from before the statistics were stored continue with them counted from the restart.
+// Every value is checked before it reaches the run: a corrupt or hand-edited checkpoint is an error
+// naming the file and the attribute, never a run from NaN. Checkpoints from before the statistics
+// were stored continue with them counted from the restart.
 void read_state(const h5::File& f, run::RunState& s) {
-  const auto opt = [&](const char* name, double fallback) { return f.has_attr("/", name) ? f.attr_double("/", name) : fallback; };
-  s.clock.time = f.attr_double("/", "time_s");
-  s.clock.steps = static_cast<long>(f.attr_double("/", "step"));
-  s.clock.last_dt = opt("last_dt_s", 0.0);
-  s.energy.initial_kinetic = f.attr_double("/", "initial_kinetic_J");
-  s.energy.initial_total = opt("energy_initial_J", 0.0);
-  s.energy.stored = opt("energy_stored_J", 0.0);
-  s.energy.anvil_loss = opt("energy_anvil_loss_J", 0.0);
-  s.gauge = {f.attr_double("/", "gauge_dz_m"), f.attr_double("/", "gauge_dd_m")};
-  s.stats.eos_out_of_range = static_cast<long>(opt("eos_out_of_range_queries", 0.0));
-  s.stats.plastic_substeps = static_cast<long>(opt("plasticity_substeps", 0.0));
-  s.stats.neighbour_builds = static_cast<long>(opt("neighbour_builds", 0.0));
-  s.stats.peak_face_strain_rate = opt("peak_face_strain_rate_per_s", 0.0);
-  s.stats.peak_temperature = opt("peak_temperature_K", 0.0);
+  const auto value = [&](const char* name, double lo, double hi) {
+    const double v = f.attr_double("/", name);
+    if (!(v >= lo && v <= hi))  // also NaN
+      throw InputError(f.path() + ": attribute /" + name + " = " + std::to_string(v) + ": expected a number in [" +
+                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  };
+  const auto opt = [&](const char* name, double lo, double hi) {
+    return f.has_attr("/", name) ? value(name, lo, hi) : 0.0;
+  };
+  constexpr double big = 1e300, count = 9e15;  // counts are stored as doubles: exact below 2^53
+  s.clock.time = value("time_s", 0, big);
+  s.clock.steps = static_cast<long>(value("step", 0, count));
+  s.clock.last_dt = opt("last_dt_s", 0, big);
+  s.energy.initial_kinetic = value("initial_kinetic_J", 0, big);
+  s.energy.initial_total = opt("energy_initial_J", -big, big);
+  s.energy.stored = opt("energy_stored_J", -big, big);
+  s.energy.anvil_loss = opt("energy_anvil_loss_J", -big, big);
+  s.gauge = {value("gauge_dz_m", -big, big), value("gauge_dd_m", -big, big)};
+  s.stats.eos_out_of_range = static_cast<long>(opt("eos_out_of_range_queries", 0, count));
+  s.stats.plastic_substeps = static_cast<long>(opt("plasticity_substeps", 0, count));
+  s.stats.neighbour_builds = static_cast<long>(opt("neighbour_builds", 0, count));
+  s.stats.peak_face_strain_rate = opt("peak_face_strain_rate_per_s", -big, big);
+  s.stats.peak_temperature = opt("peak_temperature_K", 0, big);
+}
+
+// A particle field: its length is checked before anything is read, then every value is finite.
+std::vector<double> read_field(const h5::File& f, const std::string& name, std::size_t n) {
+  const long len = f.length(name);
+  if (len < 0 || static_cast<std::size_t>(len) != n)
+    throw InputError(f.path() + ": " + name + ": " + std::to_string(len) + " values, expected " + std::to_string(n) +
+                     "");
+  auto v = f.read(name);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InputError(f.path() + ": " + name + "[" + std::to_string(i) + "] = " + std::to_string(v[i]) +
+                       ": expected a finite number");
+  return v;
 }
 }  // namespace
 
 void write_checkpoint(const std::string& path, sph::Particles& p, material::Material& m, const run::RunState& s,
-                      const std::string& scene) {
+                      const std::string& scene, const scene::SceneIdentity& id) {
   sph::Tensor correction = s.gradient_correction;
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     auto f = h5::File::create(tmp.string());
     for (const auto& n : fields(p, m, correction)) f.write("/" + n.name, *n.f, n.units);
+    f.ensure_group("/eos");
+    for (const auto& n : eos_fields(p)) f.write("/eos/" + n.name, *n.f, n.units);
     // where the neighbour list was built, so that a restart rebuilds the very same list
     f.ensure_group("/neighbours");
     const char* ax = "xyz";
@@ -78,29 +115,49 @@ void write_checkpoint(const std::string& path, sph::Particles& p, material::Mate
     f.set_attr("/", "particles", static_cast<double>(p.n));
     f.set_attr("/", "material", m.name());
     f.set_attr("/", "scene", scene);
+    f.set_attr("/", "scene_canonical", id.canonical_json);
+    f.set_attr("/", "scene_sha256", id.scene_sha256);
+    f.set_attr("/", "eos_file", id.eos_file);
+    f.set_attr("/", "eos_sha256", id.eos_sha256);
   });
+}
+
+CheckpointRecord read_checkpoint_record(const std::string& path) {
+  const auto f = h5::File::open_read(path);
+  CheckpointRecord r;
+  const double n = f.attr_double("/", "particles");
+  if (!(n >= 0 && n < 9e15)) throw InputError(path + ": attribute /particles: expected a particle count");
+  r.particles = static_cast<std::size_t>(n);
+  r.material = f.attr_string("/", "material");
+  const auto text = [&](const char* name) { return f.has_attr("/", name) ? f.attr_string("/", name) : std::string(); };
+  r.scene_canonical = text("scene_canonical");
+  r.scene_sha256 = text("scene_sha256");
+  r.eos_file = text("eos_file");
+  r.eos_sha256 = text("eos_sha256");
+  return r;
 }
 
 run::RunState read_checkpoint(const std::string& path, sph::Particles& p, material::Material& m) {
   const auto f = h5::File::open_read(path);
-  if (static_cast<std::size_t>(f.attr_double("/", "particles")) != p.n || f.attr_string("/", "material") != m.name())
-    throw InputError(path + ": checkpoint was written for another scene (particle count or material differ)");
+  const CheckpointRecord r = read_checkpoint_record(path);
+  if (r.particles != p.n || r.material != m.name())
+    throw InputError(path + ": checkpoint was written for another scene: " + std::to_string(r.particles) + " " +
+                     r.material + " particles, the scene has " + std::to_string(p.n) + " " + m.name());
   run::RunState s;
   for (auto& c : s.gradient_correction) c.assign(p.n, 0.0);
-  for (const auto& n : fields(p, m, s.gradient_correction)) {
-    auto v = f.read("/" + n.name);
-    if (v.size() != n.f->size()) throw InputError(path + ": /" + n.name + ": wrong length");
-    *n.f = std::move(v);
-  }
+  // read everything before replacing anything: an error leaves the simulation as it was built
+  auto named = fields(p, m, s.gradient_correction);
+  s.eos_state = f.exists("/eos/T");
+  if (s.eos_state)
+    for (auto& n : eos_fields(p)) named.push_back({"eos/" + n.name, n.f, n.units});
+  std::vector<std::vector<double>> values;
+  for (const auto& n : named) values.push_back(read_field(f, "/" + n.name, n.f->size()));
   if (f.exists("/neighbours/x_build_z")) {
     const char* ax = "xyz";
-    for (int d = 0; d < 3; ++d) {
-      auto v = f.read(std::string("/neighbours/x_build_") + ax[d]);
-      if (v.size() != p.n) throw InputError(path + ": /neighbours: wrong length");
-      s.build_positions[d] = std::move(v);
-    }
+    for (int d = 0; d < 3; ++d) s.build_positions[d] = read_field(f, std::string("/neighbours/x_build_") + ax[d], p.n);
   }
   read_state(f, s);
+  for (std::size_t k = 0; k < named.size(); ++k) *named[k].f = std::move(values[k]);
   return s;
 }
 

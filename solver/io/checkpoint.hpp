@@ -6,14 +6,26 @@
 
 #include "../material/material.hpp"
 #include "../run/run_state.hpp"
+#include "../scene/scene_identity.hpp"
 #include "../sph/particles.hpp"
 
 namespace annsph::io {
 
+// What the checkpoint was written from (scene/scene_identity.hpp); empty strings in a checkpoint
+// from before these were recorded.
+struct CheckpointRecord {
+  std::size_t particles = 0;
+  std::string material;
+  std::string scene_canonical, scene_sha256, eos_file, eos_sha256;
+};
+
 // One process writes; p and m hold every particle's current values. scene: the scene's JSON text.
 void write_checkpoint(const std::string& path, sph::Particles& p, material::Material& m, const run::RunState& s,
-                      const std::string& scene);
-// Loads into the particles and the material of the same scene; throws InputError on a mismatch.
+                      const std::string& scene, const scene::SceneIdentity& id);
+CheckpointRecord read_checkpoint_record(const std::string& path);
+// Loads into the particles and the material of the same scene. Throws InputError naming the file
+// and the dataset or attribute on a mismatch (count, length, shape) or a value that is not finite,
+// before changing anything.
 run::RunState read_checkpoint(const std::string& path, sph::Particles& p, material::Material& m);
 
 }  // namespace annsph::io

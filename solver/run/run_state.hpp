@@ -39,6 +39,7 @@ struct RunState {
   sph::RodGauge gauge;
   sph::Tensor gradient_correction;  // per particle, from the last kinematic pass (sph/rates.hpp)
   sph::Vec3Field build_positions;   // m, where the neighbour list was built (empty: build at x)
+  bool eos_state = false;           // restored: the particles' P and T (else evaluated at restore)
 };
 
 }  // namespace annsph::run

@@ -57,8 +57,8 @@ void Simulation::restore(RunState s) {
   energy_ = s.energy;
   gauge_ = s.gauge;
   if (s.gradient_correction[0].size() == p_.n) rates_.A = std::move(s.gradient_correction);
-  synced_ = false;  // P and T are evaluated for the owned particles only
-  eos_->evaluate(p_);
+  synced_ = false;
+  if (!s.eos_state) eos_->evaluate(p_);  // an older checkpoint: for the owned particles only
   if (s.build_positions[0].size() == p_.n) build_neighbours(s.build_positions);
   else build_neighbours(p_.x);  // state without build positions: same physics, round-off differs
   stats_ = s.stats;             // the rebuild reconstructs the stored list: not a build of the run

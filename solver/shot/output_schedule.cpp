@@ -32,8 +32,10 @@ OutputSchedule::OutputSchedule(run::Simulation& sim, const std::string& dir, boo
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots")) (void)e, ++snapshot_index_;
 }
 
+// A resumed run writes the row at its first step only where the unsplit run had one (the time
+// series then has the same rows, whatever the split)
 void OutputSchedule::start() {
-  if (!resumed_) ts_.row(sim_);
+  if (!resumed_ || sim_.steps() % sim_.scene().timeseries_every == 0) ts_.row(sim_);
 }
 
 void OutputSchedule::snapshot(const std::string& name) {

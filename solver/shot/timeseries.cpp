@@ -11,12 +11,21 @@
 namespace annsph::shot {
 namespace fs = std::filesystem;
 namespace {
-void drop_rows_after(const std::string& path, double t) {
+constexpr const char* kTimeFormat = "%.9e";  // the time column of row()
+double as_written(double t) {
+  char b[64];
+  std::snprintf(b, sizeof b, kTimeFormat, t);
+  return std::strtod(b, nullptr);
+}
+// The rows from before t (compared as written, so that rounding cannot keep or drop one wrongly):
+// the resumed run writes the row at t itself if its cadence has one there (output_schedule.cpp).
+void drop_rows_from(const std::string& path, double t) {
+  const double limit = as_written(t);
   std::ifstream in(path);
   std::string line, kept;
   while (std::getline(in, line)) {
     const bool header = !line.empty() && !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-');
-    if (header || std::strtod(line.c_str(), nullptr) <= t) kept += line + "\n";
+    if (header || std::strtod(line.c_str(), nullptr) < limit) kept += line + "\n";
   }
   write_text_atomically(path, [&](std::ostream& o) { o << kept; });
 }
@@ -25,7 +34,7 @@ void drop_rows_after(const std::string& path, double t) {
 Timeseries::Timeseries(const std::string& dir, bool writer, bool resumed, double resumed_at) : writer_(writer) {
   if (!writer_) return;
   const std::string path = (fs::path(dir) / "timeseries.csv").string();
-  if (resumed && fs::exists(path)) drop_rows_after(path, resumed_at);
+  if (resumed && fs::exists(path)) drop_rows_from(path, resumed_at);
   out_ = open_output_stream(path, resumed);
   if (!resumed)
     *out_ << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";

@@ -10,8 +10,8 @@ namespace annsph::shot {
 
 class Timeseries {
  public:
-  // Rank 0 (writer) writes. A resumed run drops the rows an interrupted run wrote after the
-  // checkpoint (they would appear twice) and appends.
+  // Rank 0 (writer) writes. A resumed run drops the rows from the checkpoint's time on (the run
+  // before wrote them; the resumed run writes them again) and appends.
   Timeseries(const std::string& dir, bool writer, bool resumed, double resumed_at);
   void row(run::Simulation& sim);  // collective
   void close();

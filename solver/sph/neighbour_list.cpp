@@ -25,9 +25,11 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   // cells half the cutoff wide, searched two cells out: 42 % fewer candidates than cells of rc
   const double cs = 0.5 * rc;
   int nc[3];
+  double cells = 1;  // counted in double first: a position far off (or not finite) must not overflow an int
+  for (int d = 0; d < 3; ++d) cells *= std::isfinite(hi[d] - lo[d]) ? (hi[d] - lo[d]) / cs + 1 : 1e300;
+  if (!(cells <= 200'000'000)) throw std::runtime_error("neighbour search: particles spread over an absurd volume");
   for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / cs) + 1);
   const long ncells = static_cast<long>(nc[0]) * nc[1] * nc[2];
-  if (ncells > 200'000'000) throw std::runtime_error("neighbour search: particles spread over an absurd volume");
   auto cell_of = [&](std::size_t i, int c[3]) {
     for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((x_copy[d][i] - lo[d]) / cs));
   };

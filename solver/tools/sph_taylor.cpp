@@ -1,5 +1,5 @@
 // sph-taylor: one Taylor-impact shot (model.md §1-§6, §9).
-//   [mpirun -np N] sph-taylor --scene SCENE.json --out DIR [--eos FILE] [--restart]
+//   [mpirun -np N] sph-taylor --scene SCENE.json --out DIR [--eos FILE] [--restart [--restart-force]]
 // Under mpirun each rank advances a slab of the rod (parallel/); rank 0 writes every output.
 #include <CLI/CLI.hpp>
 #include <mpi.h>
@@ -80,7 +80,11 @@ int run_cli(int argc, char** argv) {
   app.add_option("--scene", scene_path, "scene JSON (solver/scenes/)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out, "output directory")->required();
   app.add_option("--eos", eos_file, "EOS file overriding the scene's /eos/file (type ann)")->check(CLI::ExistingFile);
-  app.add_flag("--restart", restart, "continue from OUT/checkpoint.h5");
+  bool restart_force = false;
+  app.add_flag("--restart", restart, "continue from OUT/checkpoint.h5, written from this scene and EOS file");
+  app.add_flag("--restart-force", restart_force,
+               "with --restart: continue even if the checkpoint's scene or EOS file differ (end time, stop and output "
+               "keys may always differ)")->needs("--restart");
   double max_memory = 0;
   app.add_option("--max-memory", max_memory,
                  "bytes the shot may use on this machine, all ranks together (default: its physical memory); checked "
@@ -114,6 +118,9 @@ int run_cli(int argc, char** argv) {
         throw InputError(b);
       }
     }
+    // before anything in --out is removed; every rank reads it alike
+    const std::string checkpoint = (std::filesystem::path(out) / "checkpoint.h5").string();
+    if (restart) shot::check_restart(checkpoint, s, restart_force, comm.rank() == 0);
     prepare_output_dir(out, restart, {{"--scene", scene_path}, {"--eos", s.eos.ann.file}});
     running = true;
     run::Simulation sim(s, comm);
@@ -123,7 +130,7 @@ int run_cli(int argc, char** argv) {
                   sim.particles().n, material::name(s.material.model), material::name(s.eos.kind), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
                   omp_get_max_threads());
     if (restart) {
-      shot::resume_from_checkpoint((std::filesystem::path(out) / "checkpoint.h5").string(), sim);
+      shot::resume_from_checkpoint(checkpoint, sim);
       if (root) std::printf("sph-taylor: resumed at t = %.3f us, step %ld\n", sim.time() * 1e6, sim.steps());
     }
     const shot::ShotOutcome o = shot::run_shot(sim, out, restart);
