@@ -88,8 +88,7 @@ void read_state(const h5::File& f, run::RunState& s) {
 std::vector<double> read_field(const h5::File& f, const std::string& name, std::size_t n) {
   const long len = f.length(name);
   if (len < 0 || static_cast<std::size_t>(len) != n)
-    throw InputError(f.path() + ": " + name + ": " + std::to_string(len) + " values, expected " + std::to_string(n) +
-                     "");
+    throw InputError(f.path() + ": " + name + ": " + std::to_string(len) + " values, expected " + std::to_string(n));
   auto v = f.read(name);
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
