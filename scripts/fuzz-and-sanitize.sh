@@ -54,7 +54,7 @@ if [[ " $STEPS " == *" fuzz "* ]]; then
     local seeds="tests/fuzz/corpus/$name" work="build-asan/fuzz-corpus/$name"
     mkdir -p "$work"
     if "$exe" -max_total_time="$FUZZ_SECONDS" -max_len=131072 -rss_limit_mb=2048 -print_final_stats=1 \
-         -artifact_prefix="$seeds/crash-" "$work" "$seeds" > "build-asan/fuzz-$name.log" 2>&1; then
+         -artifact_prefix="$seeds/" "$work" "$seeds" > "build-asan/fuzz-$name.log" 2>&1; then
       echo "fuzz: $name: no finding, $(grep -E '^stat::number_of_executed_units' "build-asan/fuzz-$name.log" | awk '{print $2}') runs"
     else
       echo "fuzz: $name FOUND A FAILURE (input kept in $seeds/, log build-asan/fuzz-$name.log)" >&2

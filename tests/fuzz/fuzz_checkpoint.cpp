@@ -2,7 +2,7 @@
 // An input that starts with HDF5's signature is the checkpoint file itself; any other input is a
 // list of edits to a valid checkpoint of a small shot (so that the fuzzer reaches the reader's
 // checks, not only HDF5's own), see apply_edits. Either way the result is read back, checked against
-// the scene and restored into a fresh simulation of that scene.
+// the scene and restored into a simulation of that scene.
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -36,6 +36,9 @@ struct Setup {
   fs::path dir = fs::temp_directory_path() / ("annsph_fuzz_checkpoint_" + std::to_string(::getpid()));
   fs::path valid = dir / "valid.h5", work = dir / "checkpoint.h5";
   Scene scene = small_scene();
+  // one simulation for every input: a resume that succeeds replaces all of its state, one that fails
+  // nothing (io/checkpoint.hpp)
+  annsph::run::Simulation target{scene};
   std::vector<std::string> datasets, attributes;
   Setup() {
     fs::create_directories(dir);
@@ -118,6 +121,5 @@ void annsph::fuzz::fuzz_one(const std::string& input) {
     apply_edits(s, input);
   }
   shot::check_restart(s.work.string(), s.scene, /*force=*/true, /*warn=*/false);
-  run::Simulation sim(s.scene);
-  shot::resume_from_checkpoint(s.work.string(), sim);
+  shot::resume_from_checkpoint(s.work.string(), s.target);
 }

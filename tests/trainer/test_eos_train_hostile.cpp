@@ -7,7 +7,9 @@
 
 #include <hdf5.h>
 
+#include "annsph/common/error.hpp"
 #include "annsph/common/hdf5_io.hpp"
+#include "train_config.hpp"
 #include "run_command.hpp"
 #include "synthetic_eos.hpp"
 #include "test_nets.hpp"
@@ -69,6 +71,21 @@ TEST(EosTrainHostile, MaxSecondsBeyondADoubleNamesTheFile) {
                        (dir / "cfg.json").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("cfg.json: invalid JSON"), std::string::npos) << r.output;
+}
+
+// found by the train_config fuzzer (UBSan: a double beyond int's range cast to int)
+TEST(EosTrainHostile, LayerSizeBeyondAnIntIsRefusedByItsPath) {
+  for (const char* size : {"1e92", "-3e10", "16.5", "0"}) {
+    SCOPED_TRACE(size);
+    const auto cfg = nlohmann::json::parse(std::string(R"({"architecture": [2, 16, )") + size + ", 3]}");
+    try {
+      (void)trainer::train_config_from_json(cfg, "cfg.json");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("/architecture/2: expected a layer size 1..4096"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(EosTrainHostile, Utf8UnitAttributesAsH5pyWritesThemAreRead) {

@@ -1,5 +1,7 @@
 #include "train_config.hpp"
 
+#include <cmath>
+
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
 
@@ -15,7 +17,8 @@ TrainConfig train_config_from_json(const nlohmann::json& j, const std::string& n
     const auto v = r.numbers("architecture");
     c.architecture.clear();
     for (size_t i = 0; i < v.size(); ++i) {
-      if (v[i] != static_cast<int>(v[i]) || v[i] < 1 || v[i] > 4096)
+      // the range first: casting a double beyond int's range is undefined
+      if (!(v[i] >= 1 && v[i] <= 4096) || v[i] != std::floor(v[i]))
         throw InputError(r.where("architecture") + "/" + std::to_string(i) + ": expected a layer size 1..4096");
       c.architecture.push_back(static_cast<int>(v[i]));
     }
