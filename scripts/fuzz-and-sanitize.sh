@@ -11,6 +11,10 @@ FUZZ_SECONDS="${FUZZ_SECONDS:-60}"
 STEPS="${SANITIZE_STEPS:-build test fuzz}"
 JOBS="$(nproc)"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fsanitize=fuzzer-no-link"
+# MPI and LAMMPS keep allocations to process exit by design: leaks are not findings here. Set before
+# the build too: gtest_discover_tests runs each test executable to list its tests.
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 phase_start=0
 phase() { phase_start=$(date +%s); echo "sanitize: $1 ($(date -u +%H:%M:%S) UTC, load $(cut -d' ' -f1 /proc/loadavg))"; }
 phase_end() { echo "sanitize: $1 took $(( $(date +%s) - phase_start )) s"; }
@@ -31,9 +35,6 @@ if [[ " $STEPS " == *" build "* ]]; then
   phase_end build
 fi
 
-# MPI and LAMMPS keep allocations to process exit by design: leaks are not findings here.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 # Left out under the sanitizers (they run in the normal suite): the consumers (they install the
 # tree and build outside projects against it with uninstrumented flags) and the pipelines
