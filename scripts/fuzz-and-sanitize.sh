@@ -39,11 +39,14 @@ fi
 # Left out under the sanitizers (they run in the normal suite): the consumers (they install the
 # tree and build outside projects against it with uninstrumented flags) and the pipelines
 # (the quick end-to-end chain: MD, training and shots, far beyond CI's time at sanitizer speed; its
-# tools' parsers and kernels are in the suite and the fuzzers).
+# tools' parsers and kernels are in the suite and the fuzzers), and the training-accuracy tests, whose
+# training stops at a wall-clock budget (max_seconds) that sanitizer speed does not fit.
 ASAN_EXCLUDE_LABELS="consumers|pipelines"
+ASAN_EXCLUDE_TESTS='^(EosTrain|EosTrainOptimisers)\.'
+
 if [[ " $STEPS " == *" test "* ]]; then
   phase test
-  ctest --test-dir build-asan --output-on-failure -j"$JOBS" --timeout 1500 -LE "$ASAN_EXCLUDE_LABELS"
+  ctest --test-dir build-asan --output-on-failure -j"$JOBS" --timeout 1500 -LE "$ASAN_EXCLUDE_LABELS" -E "$ASAN_EXCLUDE_TESTS"
   phase_end test
 fi
 

@@ -18,7 +18,12 @@ add_library(annsph_eos_shared SHARED $<TARGET_OBJECTS:annsph_eos_capi>)
 target_include_directories(annsph_eos_shared INTERFACE ${_capi_includes})
 target_link_libraries(annsph_eos_shared PRIVATE annsph_eos)
 target_link_options(annsph_eos_shared PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/annsph_eos.map
-                    -Wl,--as-needed -Wl,--no-undefined)
+                    -Wl,--as-needed)
+# Every symbol resolved at link time, except under the sanitizers (scripts/fuzz-and-sanitize.sh):
+# their runtimes come with the executable that loads the library.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  target_link_options(annsph_eos_shared PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(annsph_eos_shared PROPERTIES
   OUTPUT_NAME annsph_eos EXPORT_NAME eos VERSION ${PROJECT_VERSION} SOVERSION ${ANNSPH_EOS_SOVERSION}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/annsph_eos.map)
