@@ -37,8 +37,10 @@ OutputSchedule::OutputSchedule(run::Simulation& sim, const std::string& dir, boo
   snapshot_index_ = static_cast<int>(stems.size());
 }
 
+// A resumed run writes the row at its first step only where the unsplit run had one (the time
+// series then has the same rows, whatever the split)
 void OutputSchedule::start() {
-  if (!resumed_) ts_.row(sim_);
+  if (!resumed_ || sim_.steps() % sim_.scene().timeseries_every == 0) ts_.row(sim_);
 }
 
 void OutputSchedule::snapshot(const std::string& stem) {
