@@ -31,7 +31,7 @@ annsph_fuzz(annp LIBS annsph_eos)
 annsph_fuzz(sidecar LIBS annsph_eos)
 annsph_fuzz(batch_csv SOURCES ${CMAKE_SOURCE_DIR}/eos/tools/batch_csv.cpp LIBS annsph_eos)
 annsph_fuzz(batch_hdf5 SOURCES ${CMAKE_SOURCE_DIR}/eos/tools/batch_hdf5.cpp ${CMAKE_SOURCE_DIR}/eos/tools/batch_csv.cpp
-            LIBS annsph_eos)
+            LIBS annsph_eos annsph_hdf5)
 annsph_fuzz(scene LIBS annsph_solver)
 annsph_fuzz(checkpoint LIBS annsph_solver)
 annsph_fuzz(md_config LIBS annsph_md)
