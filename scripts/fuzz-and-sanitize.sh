@@ -8,6 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FUZZ_SECONDS="${FUZZ_SECONDS:-60}"
+# libFuzzer's mutations follow FUZZ_SEED, so a run repeats (up to how far its time lets it go).
+FUZZ_SEED="${FUZZ_SEED:-1}"
 STEPS="${SANITIZE_STEPS:-build test fuzz}"
 JOBS="$(nproc)"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fsanitize=fuzzer-no-link"
@@ -57,7 +59,7 @@ if [[ " $STEPS " == *" fuzz "* ]]; then
     local exe="$1" name="${1##*/fuzz_}"
     local seeds="tests/fuzz/corpus/$name" work="build-asan/fuzz-corpus/$name"
     mkdir -p "$work"
-    if "$exe" -max_total_time="$FUZZ_SECONDS" -max_len=131072 -rss_limit_mb=2048 -print_final_stats=1 \
+    if "$exe" -seed="$FUZZ_SEED" -max_total_time="$FUZZ_SECONDS" -max_len=131072 -rss_limit_mb=2048 -print_final_stats=1 \
          -artifact_prefix="$seeds/" "$work" "$seeds" > "build-asan/fuzz-$name.log" 2>&1; then
       echo "fuzz: $name: no finding, $(grep -E '^stat::number_of_executed_units' "build-asan/fuzz-$name.log" | awk '{print $2}') runs"
     else
@@ -67,7 +69,7 @@ if [[ " $STEPS " == *" fuzz "* ]]; then
     fi
   }
   export -f fuzz_one
-  export FUZZ_SECONDS
+  export FUZZ_SECONDS FUZZ_SEED
   ls build-asan/bin/fuzz_* | grep -v '/fuzz_replay_' | xargs -P "$JOBS" -I{} bash -c 'fuzz_one {}' || status=1
   phase_end fuzz
 fi
