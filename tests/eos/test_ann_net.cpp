@@ -25,12 +25,7 @@ TEST_P(NetShapes, ScalarAndBatchedMatchIndependentEvaluation) {
   const auto net = random_eos_net(7, GetParam());
   const int n = 1000;  // not a multiple of the batch block
   const auto x = sample_states(n, 3, net);
-  std::vector<std::vector<double>> yb(net.outputs(), std::vector<double>(n));
-  std::vector<const double*> xp;
-  std::vector<double*> yp;
-  for (auto& v : x) xp.push_back(v.data());
-  for (auto& v : yb) yp.push_back(v.data());
-  net.evaluate_batch(n, xp.data(), yp.data());
+  const auto yb = evaluate_columns(net, x);
   double worst = 0;
   for (int s = 0; s < n; ++s) {
     std::vector<double> xs(net.inputs()), ys(net.outputs());

@@ -10,15 +10,6 @@ using namespace annsph;
 using namespace annsph::test;
 
 namespace {
-std::string to_text(const eos::AnnNet& net) {
-  std::ostringstream s;
-  eos::write_annp(s, net);
-  return s.str();
-}
-eos::AnnNet from_text(const std::string& t) {
-  std::istringstream s(t);
-  return eos::read_annp(s, "net.ANNp");
-}
 // Replaces line `n` (1-based) of `t`.
 std::string with_line(const std::string& t, int n, const std::string& repl) {
   std::istringstream in(t);
@@ -37,7 +28,7 @@ std::string first_lines(const std::string& t, int n) {
 // Expects an InputError whose message starts with "net.ANNp:LINE:" and contains `what`.
 void expect_error(const std::string& text, int line, const std::string& what) {
   try {
-    from_text(text);
+    annp_from_text(text);
     FAIL() << "no error for a malformed file (expected line " << line << ")";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -50,9 +41,9 @@ void expect_error(const std::string& text, int line, const std::string& what) {
 TEST(AnnpFormat, RoundTripIsBitExact) {
   for (std::uint64_t seed : {1, 2, 3}) {
     const auto net = random_eos_net(seed);
-    const std::string t1 = to_text(net);
-    const auto back = from_text(t1);
-    EXPECT_EQ(to_text(back), t1);
+    const std::string t1 = annp_text(net);
+    const auto back = annp_from_text(t1);
+    EXPECT_EQ(annp_text(back), t1);
     const Eigen::VectorXd p1 = net.parameters(), p2 = back.parameters();
     ASSERT_EQ(p1.size(), p2.size());
     for (int i = 0; i < p1.size(); ++i) EXPECT_EQ(std::memcmp(&p1[i], &p2[i], sizeof(double)), 0);
@@ -62,7 +53,7 @@ TEST(AnnpFormat, RoundTripIsBitExact) {
 
 TEST(AnnpFormat, LayoutFollowsAppendixB) {
   const auto net = random_eos_net(1);
-  const std::string t = to_text(net);
+  const std::string t = annp_text(net);
   std::istringstream in(t);
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
@@ -82,7 +73,7 @@ TEST(AnnpFormat, LayoutFollowsAppendixB) {
 
 TEST(AnnpFormat, ReaderAcceptsOtherLayouts) {
   const auto net = random_eos_net(4, {2, 3, 2, 3});
-  std::string t = to_text(net);
+  std::string t = annp_text(net);
   // biases one per line, tabs, CRLF, separator lines that are blank instead of labels
   std::ostringstream alt;
   alt << "4\r\n2\t3 2 3\r\nno units here\r\n";
@@ -101,13 +92,13 @@ TEST(AnnpFormat, ReaderAcceptsOtherLayouts) {
   alt << "MIN MAX\r\n";
   for (const auto* rs : {&net.input_ranges(), &net.output_ranges()})
     for (const auto& r : *rs) alt << fmt_double(r.min) << "   " << fmt_double(r.max) << "\r\n";
-  const auto back = from_text(alt.str());
+  const auto back = annp_from_text(alt.str());
   EXPECT_EQ(back.parameters(), net.parameters());
   EXPECT_EQ(back.output_ranges()[2].min, net.output_ranges()[2].min);
 }
 
 TEST(AnnpFormat, MalformedFilesNameTheLine) {
-  const std::string t = to_text(random_eos_net(5, {2, 3, 3}));
+  const std::string t = annp_text(random_eos_net(5, {2, 3, 3}));
   // lines: 1 L, 2 sizes, 3 text, 4-6 weights L2, 7 blank, 8-10 weights L3, 11 blank, 12 label,
   //        13 biases L2, 14 blank, 15 biases L3, 16 blank, 17 label, 18-22 min max
   expect_error(with_line(t, 1, "three"), 1, "number of layers");

@@ -28,15 +28,6 @@ std::vector<std::vector<double>> states(const eos::AnnNet& net, int n, std::uint
   return x;
 }
 
-std::string to_text(const eos::AnnNet& net) {
-  std::ostringstream s;
-  eos::write_annp(s, net);
-  return s.str();
-}
-eos::AnnNet from_text(const std::string& t) {
-  std::istringstream s(t);
-  return eos::read_annp(s, "net.ANNp");
-}
 long line_count(const std::string& t) { return std::count(t.begin(), t.end(), '\n'); }
 }  // namespace
 
@@ -55,12 +46,7 @@ TEST(SmoothActivation, ScalarAndBatchedMatchIndependentEvaluation) {
     const auto net = random_eos_net(7, sizes, kSmooth);
     const int n = 300;
     const auto x = states(net, n, 3);
-    std::vector<std::vector<double>> yb(net.outputs(), std::vector<double>(n));
-    std::vector<const double*> xp;
-    std::vector<double*> yp;
-    for (auto& v : x) xp.push_back(v.data());
-    for (auto& v : yb) yp.push_back(v.data());
-    net.evaluate_batch(n, xp.data(), yp.data());
+    const auto yb = evaluate_columns(net, x);
     double worst = 0, differs_from_leaky = 0;
     eos::AnnNet leaky = net;
     leaky.set_hidden_activation(eos::HiddenActivation::kLeakyRelu);
@@ -165,14 +151,14 @@ TEST(SmoothActivation, ParameterJacobianMatchesFiniteDifferencesEverywhere) {
 
 TEST(SmoothActivation, FileMarkerRoundTripIsBitExact) {
   const auto net = random_eos_net(3, {2, 16, 16, 16, 16, 3}, kSmooth);
-  const std::string t = to_text(net);
+  const std::string t = annp_text(net);
   // the marker is the last line, after the article's layout, and line 3 names the function
   EXPECT_NE(t.find("\nhidden_activation leaky_softplus\n"), std::string::npos);
   EXPECT_EQ(t.substr(t.size() - std::strlen("hidden_activation leaky_softplus\n")), "hidden_activation leaky_softplus\n");
   EXPECT_NE(t.find("leaky softplus"), std::string::npos);
-  const auto back = from_text(t);
+  const auto back = annp_from_text(t);
   EXPECT_EQ(back.hidden_activation(), kSmooth);
-  EXPECT_EQ(to_text(back), t);
+  EXPECT_EQ(annp_text(back), t);
   const Eigen::VectorXd p1 = net.parameters(), p2 = back.parameters();
   for (int i = 0; i < p1.size(); ++i) EXPECT_EQ(std::memcmp(&p1[i], &p2[i], sizeof(double)), 0);
 
@@ -192,24 +178,24 @@ TEST(SmoothActivation, FileMarkerRoundTripIsBitExact) {
 
 TEST(SmoothActivation, FilesWithoutMarkerAreLeakyReluAndUnchanged) {
   const auto net = random_eos_net(3);
-  const std::string t = to_text(net);
+  const std::string t = annp_text(net);
   EXPECT_EQ(t.find("hidden_activation"), std::string::npos);  // the article's layout, nothing added
   EXPECT_NE(t.find(eos::kAnnpUnitsLine), std::string::npos);
-  EXPECT_EQ(from_text(t).hidden_activation(), eos::HiddenActivation::kLeakyRelu);
+  EXPECT_EQ(annp_from_text(t).hidden_activation(), eos::HiddenActivation::kLeakyRelu);
   // an explicit marker for the article's function reads the same net
-  const auto marked = from_text(t + "hidden_activation leaky_relu\n");
+  const auto marked = annp_from_text(t + "hidden_activation leaky_relu\n");
   EXPECT_EQ(marked.hidden_activation(), eos::HiddenActivation::kLeakyRelu);
-  EXPECT_EQ(to_text(marked), t);
+  EXPECT_EQ(annp_text(marked), t);
   // blank lines around the marker are accepted
-  EXPECT_EQ(from_text(t + "\n  hidden_activation   leaky_softplus  \n\n").hidden_activation(), kSmooth);
+  EXPECT_EQ(annp_from_text(t + "\n  hidden_activation   leaky_softplus  \n\n").hidden_activation(), kSmooth);
 }
 
 TEST(SmoothActivation, BadMarkersNameFileAndLine) {
-  const std::string t = to_text(random_eos_net(3));
+  const std::string t = annp_text(random_eos_net(3));
   const long last = line_count(t);
   auto expect_error = [](const std::string& text, long line, const std::string& what) {
     try {
-      from_text(text);
+      annp_from_text(text);
       FAIL() << "no error (expected line " << line << ", '" << what << "')";
     } catch (const InputError& e) {
       const std::string msg = e.what();

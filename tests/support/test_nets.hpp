@@ -7,14 +7,39 @@
 
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "annsph/common/error.hpp"
 #include "annsph/eos/ann_net.hpp"
+#include "annsph/eos/annp_format.hpp"
 #include "annsph/eos/net_init.hpp"
 
 namespace annsph::test {
+
+// The net as Cu.EOS.ANNp text, and back (errors name "net.ANNp").
+inline std::string annp_text(const eos::AnnNet& net) {
+  std::ostringstream s;
+  eos::write_annp(s, net);
+  return s.str();
+}
+inline eos::AnnNet annp_from_text(const std::string& t) {
+  std::istringstream s(t);
+  return eos::read_annp(s, "net.ANNp");
+}
+
+// The batched evaluation of states given one column per input; returns one column per output.
+inline std::vector<std::vector<double>> evaluate_columns(const eos::AnnNet& net, const std::vector<std::vector<double>>& x) {
+  const int n = x.empty() ? 0 : static_cast<int>(x[0].size());
+  std::vector<std::vector<double>> y(net.outputs(), std::vector<double>(n));
+  std::vector<const double*> xp;
+  std::vector<double*> yp;
+  for (auto& v : x) xp.push_back(v.data());
+  for (auto& v : y) yp.push_back(v.data());
+  net.evaluate_batch(n, xp.data(), yp.data());
+  return y;
+}
 
 inline std::vector<eos::Range> eos_inputs() { return {{7000, 10000}, {-2e5, 1.5e6}}; }
 inline std::vector<eos::Range> eos_outputs() { return {{-2e10, 1.2e11}, {50, 1200}, {5e10, 6e11}}; }
