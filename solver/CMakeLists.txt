@@ -11,7 +11,7 @@ add_library(annsph_solver STATIC
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_model.cpp
   material/dislocation/dislocation_material.cpp material/dislocation/dislocation_config.cpp
   material/eos/solver_eos.cpp material/eos/eos_config.cpp
-  parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
+  parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp parallel/migrate.cpp run/simulation_parallel.cpp
   scene/scene.cpp scene/scene_identity.cpp run/simulation.cpp
   run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp
   io/snapshot_fields.cpp io/snapshot_xyz.cpp io/particle_h5.cpp io/snapshot_h5.cpp io/checkpoint.cpp

@@ -86,6 +86,20 @@ std::vector<double> Comm::allgather(double v) const {
   return all;
 }
 
+void Comm::ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const {
+  if (serial()) return add(acc);
+  constexpr int kTag = 703;
+  const int n = static_cast<int>(acc.size());
+  {
+    const MpiTimer timer(*this);
+    if (rank_ > 0) MPI_Recv(acc.data(), n, MPI_DOUBLE, rank_ - 1, kTag, comm_, MPI_STATUS_IGNORE);
+  }
+  add(acc);
+  const MpiTimer timer(*this);
+  if (rank_ + 1 < size_) MPI_Send(acc.data(), n, MPI_DOUBLE, rank_ + 1, kTag, comm_);
+  MPI_Bcast(acc.data(), n, MPI_DOUBLE, size_ - 1, comm_);
+}
+
 void Comm::allgather(std::vector<double>& field, const std::vector<Range>& ranges) const {
   if (serial() || field.empty()) return;
   const MpiTimer timer(*this);

@@ -7,7 +7,9 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,12 @@ class Comm {
   bool bcast(bool v, int root) const;
   void bcast(std::string& s, int root) const;
   std::vector<double> allgather(double v) const;  // one value per rank, in rank order
+  // Sums in the order one rank would form them, so that the totals are the same bit for bit on any
+  // rank and thread count: rank r continues rank r-1's partial sums (add(acc) adds this rank's terms
+  // to acc, one after the other in ascending global id) and passes them on; every rank gets the last
+  // rank's totals. Needs what the slabs give: rank r's global ids all below rank r+1's. A chain:
+  // its latency grows with the rank count (a few such sums per step).
+  void ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const;
   // Every rank ends with the whole field: rank r contributes [ranges[r].first, ranges[r].last).
   void allgather(std::vector<double>& field, const std::vector<Range>& ranges) const;
 

@@ -41,3 +41,14 @@ std::vector<Range> balanced_partition(const std::vector<Range>& now, const std::
 }
 
 }  // namespace annsph::parallel
+
+namespace annsph::parallel {
+
+std::vector<Range> SlabPartitioner::rebalance(const std::vector<Range>& now, const std::vector<double>& cost) const {
+  double mean = 0, most = 0;
+  for (double c : cost) mean += c / static_cast<double>(cost.size()), most = std::max(most, c);
+  if (!(mean > 0) || most < (1 + tolerance_) * mean) return now;
+  return balanced_partition(now, cost);
+}
+
+}  // namespace annsph::parallel

@@ -1,8 +1,8 @@
 #include "simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "../material/eos/eos_config.hpp"
@@ -12,19 +12,13 @@
 #include "../sph/rates.hpp"
 
 namespace annsph::run {
-namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-}  // namespace
-
 Simulation::Simulation(scene::Scene s, parallel::Comm comm)
     : scene_(std::move(s)), comm_(comm), nl_(scene_.skin_fraction * scene_.spacing) {
   eos_ = material::make_solver_eos(scene_.eos, scene_.T0);
   material_ = material::make_material(scene_.material);
   integrator_ = make_integrator(scene_.integrator);
   sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);  // every rank places all, identically
-  ranges_ = parallel::block_partition(p_.n, comm_.size());
+  ranges_ = partitioner_->initial(p_.n, comm_.size());
   p_.first = ranges_[comm_.rank()].first;
   p_.last = ranges_[comm_.rank()].last;
   p_.kernel_scale =
@@ -80,39 +74,55 @@ Diagnostics Simulation::diagnostics() const {
   return d;
 }
 
+// The sums below run in ascending global id on any rank and thread count (Comm::ordered_sum), so the
+// energies, and the stop decision taken on the kinetic energy, are the same bit for bit everywhere.
 EnergyBudget Simulation::energy_budget() const {
   EnergyBudget b;
-  double el = 0, ie = 0;
-#pragma omp parallel for schedule(static) reduction(+ : el, ie)
-  for (std::size_t i = p_.first; i < p_.last; ++i) {
-    ie += p_.E[i];
-    if (p_.S[0].empty()) continue;
-    double s = 0;
-    for (int k = 0; k < 9; ++k) s += p_.S[k][i] * (p_.u[k][i] - p_.w[k][i]);
-    el += s / (2 * p_.rho[i]);
-  }
+  double acc[2] = {0, 0};  // internal, elastic
+  comm_.ordered_sum(acc, [&](std::span<double> a) {
+    double ie = a[0], el = a[1];
+    for (std::size_t i = p_.first; i < p_.last; ++i) {
+      ie += p_.E[i];
+      if (p_.S[0].empty()) continue;
+      double s = 0;
+      for (int k = 0; k < 9; ++k) s += p_.S[k][i] * (p_.u[k][i] - p_.w[k][i]);
+      el += s / (2 * p_.rho[i]);
+    }
+    a[0] = ie, a[1] = el;
+  });
   b.kinetic = kinetic_energy();
-  b.internal = p_.mass * comm_.sum(ie);
-  b.elastic = p_.mass * comm_.sum(el);
+  b.internal = p_.mass * acc[0];
+  b.elastic = p_.mass * acc[1];
   b.stored = energy_.stored;
   b.anvil_loss = energy_.anvil_loss;
   return b;
 }
 
+double Simulation::owned_sum(const sph::Field& f) const {
+  double acc[1] = {0};
+  comm_.ordered_sum(acc, [&](std::span<double> a) {
+    double s = a[0];
+    for (std::size_t i = p_.first; i < p_.last; ++i) s += f[i];
+    a[0] = s;
+  });
+  return acc[0];
+}
+
 void Simulation::account_stored_work(double dt) {
   const double hf = material_->heat_fraction();
   if (hf <= 0 || hf >= 1) return;  // all heat (nothing stored), or not tracked
-  double s = 0;
-#pragma omp parallel for schedule(static) reduction(+ : s)
-  for (std::size_t i = p_.first; i < p_.last; ++i) s += p_.wdot_work[i];
-  energy_.stored += p_.mass * comm_.sum(s) * (1 / hf - 1) * dt;
+  energy_.stored += p_.mass * owned_sum(p_.wdot_work) * (1 / hf - 1) * dt;
 }
 
 double Simulation::kinetic_energy() const {
-  double k = 0;
-  for (std::size_t i = p_.first; i < p_.last; ++i)
-    k += p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
-  return 0.5 * p_.mass * comm_.sum(k);
+  double acc[1] = {0};
+  comm_.ordered_sum(acc, [&](std::span<double> a) {
+    double k = a[0];
+    for (std::size_t i = p_.first; i < p_.last; ++i)
+      k += p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
+    a[0] = k;
+  });
+  return 0.5 * p_.mass * acc[0];
 }
 
 double Simulation::max_temperature() const {
@@ -178,12 +188,6 @@ StepContext Simulation::step_context() {
 
 std::optional<Failure> Simulation::step() {
   synced_ = false;
-  struct Busy {  // this rank's work in the step, for balance()
-    Simulation& s;
-    Clock::time_point t0 = Clock::now();
-    double mpi0 = s.comm_.seconds_in_mpi();
-    ~Busy() { s.busy_ += since(t0) - (s.comm_.seconds_in_mpi() - mpi0); }
-  } busy{*this};
   {
     PhaseTimer t(times_.neighbours);
     update_neighbours();
@@ -201,7 +205,7 @@ std::optional<Failure> Simulation::step() {
   StepResult r = integrator_->advance(c, dt, clock_.last_dt, clock_.steps);
   {
     PhaseTimer t(times_.integrate);
-    energy_.anvil_loss += 0.5 * p_.mass * comm_.sum(r.anvil_v2);
+    energy_.anvil_loss += 0.5 * p_.mass * owned_sum(rates_.anvil_v2);
     account_stored_work(dt);
     record_face_rate();
   }

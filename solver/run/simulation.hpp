@@ -53,6 +53,7 @@ class Simulation {
   // collective: hands the particles to the ranks as given, at any step (the trajectory does not change)
   void repartition(const std::vector<parallel::Range>& ranges);
   const std::vector<parallel::Range>& partition() const { return ranges_; }
+  std::size_t migrated() const { return stats_migrated_; }  // particles this rank received in hand-overs
   const scene::Scene& scene() const { return scene_; }
   sph::Particles& particles() { return p_; }
   const sph::Particles& particles() const { return p_; }
@@ -98,13 +99,16 @@ class Simulation {
   void update_neighbours();
   void balance();
   void hand_over(const std::vector<parallel::Range>& ranges);
+  std::vector<sph::Field*> state_fields();
   void account_stored_work(double dt);
+  double owned_sum(const sph::Field& f) const;  // collective, in global-id order
   void record_face_rate();
   void record_peaks();
   double stable_dt() const;
 
   scene::Scene scene_;
   parallel::Comm comm_;
+  std::unique_ptr<parallel::Partitioner> partitioner_ = std::make_unique<parallel::SlabPartitioner>();
   std::vector<parallel::Range> ranges_;
   parallel::Halo halo_;
   sph::Particles p_;
@@ -120,8 +124,8 @@ class Simulation {
   RunStats stats_;
   PhaseTimes times_;
   bool synced_ = false;  // every rank holds the whole current state (sync_state)
-  double busy_ = 0;      // this rank's seconds of work (MPI time excluded) since the last balance
   long balanced_at_ = 0;
+  std::size_t stats_migrated_ = 0;
 };
 
 }  // namespace annsph::run

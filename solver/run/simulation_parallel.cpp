@@ -3,6 +3,7 @@
 // agreement on a failure. With one rank each of these reduces to the serial step.
 #include <algorithm>
 
+#include "../parallel/migrate.hpp"
 #include "simulation.hpp"
 
 namespace annsph::run {
@@ -40,24 +41,38 @@ void Simulation::update_neighbours() {
   build_neighbours(p_.x);
 }
 
-// The plastic zone at the impact face costs more per particle (sub-steps, denser neighbours) than the
-// rest of the rod, so equal counts leave the far slabs waiting. At a list rebuild (at most every 50 steps:
-// a hand-over gathers the whole state), when a rank worked 5 % more than the mean since the last
-// balance, the blocks are cut again at equal measured cost.
-// Timing-driven, hence different from run to run, which is harmless: the trajectory does not depend
-// on the partition.
+// The plastic zone at the impact face costs more per particle (denser neighbours, sub-steps) than the
+// rest of the rod, so equal counts leave the far slabs waiting. At a list rebuild, at most every 50
+// steps, the partitioner may cut the blocks again from each rank's pair count in its list: a count,
+// not a time, so the split is the same in every run of a scene on a rank count (and the trajectory
+// and the energies do not depend on the split at all).
 void Simulation::balance() {
-  const std::vector<double> busy = comm_.allgather(busy_);
-  busy_ = 0;
   balanced_at_ = clock_.steps;
-  double mean = 0, most = 0;
-  for (double b : busy) mean += b / static_cast<double>(busy.size()), most = std::max(most, b);
-  if (!(mean > 0) || most < 1.05 * mean) return;
-  hand_over(parallel::balanced_partition(ranges_, busy));  // the caller builds the list
+  const std::vector<double> pairs = comm_.allgather(static_cast<double>(nl_.pairs()));
+  const std::vector<parallel::Range> next = partitioner_->rebalance(ranges_, pairs);
+  bool same = true;
+  for (std::size_t r = 0; r < next.size(); ++r) same &= next[r].first == ranges_[r].first && next[r].last == ranges_[r].last;
+  if (!same) hand_over(next);  // the caller builds the list
 }
 
+// Everything a particle carries from step to step, and where the list was built: what a new owner
+// needs (K, c, the rates and the heating rate are recomputed for the owned particles before the step
+// uses them).
+std::vector<sph::Field*> Simulation::state_fields() {
+  std::vector<sph::Field*> f;
+  for (auto* v : {&p_.x, &p_.v, &nl_.build_positions()})
+    for (auto& c : *v) f.push_back(&c);
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T}) f.push_back(s);
+  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A})
+    for (auto& c : *t) f.push_back(&c);
+  for (auto* s : material_->state()) f.push_back(s);
+  return f;
+}
+
+// Point to point: the old owners send the particles that change hands to their new owners.
 void Simulation::hand_over(const std::vector<parallel::Range>& ranges) {
-  sync_state();  // the particles that change hands, and everything else (rare: at rebuilds only)
+  const std::vector<sph::Field*> f = state_fields();
+  stats_migrated_ += parallel::migrate(comm_, ranges_, ranges, f);
   ranges_ = ranges;
   p_.first = ranges_[comm_.rank()].first;
   p_.last = ranges_[comm_.rank()].last;
@@ -70,19 +85,11 @@ void Simulation::repartition(const std::vector<parallel::Range>& ranges) {
   build_neighbours(nl_.build_positions());
 }
 
-// What outputs, checkpoints and a hand-over read: K, c, the rates and the heating rate are recomputed
-// for the owned particles before the step uses them. A row, a snapshot and a checkpoint often fall on
-// the same step: only the first gathers (the state changes only in step()).
+// What outputs and checkpoints read. A row, a snapshot and a checkpoint often fall on the same step:
+// only the first gathers (the state changes only in step()).
 void Simulation::sync_state() {
   if (comm_.serial() || synced_) return;
-  std::vector<sph::Field*> f;
-  for (auto* v : {&p_.x, &p_.v, &nl_.build_positions()})
-    for (auto& c : *v) f.push_back(&c);
-  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T}) f.push_back(s);
-  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A})
-    for (auto& c : *t) f.push_back(&c);
-  for (auto* s : material_->state()) f.push_back(s);
-  for (auto* field : f)
+  for (auto* field : state_fields())
     if (field->size() == p_.n) comm_.allgather(*field, ranges_);
   synced_ = true;
 }

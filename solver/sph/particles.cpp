@@ -17,6 +17,7 @@ void Rates::resize(std::size_t count) {
   for (auto& c : dv) c.assign(count, 0.0);
   drho.assign(count, 0.0);
   dE.assign(count, 0.0);
+  anvil_v2.assign(count, 0.0);
   for (auto& c : L) c.assign(count, 0.0);
   for (int k = 0; k < 9; ++k) A[k].assign(count, k % 4 == 0 ? 1.0 : 0.0);
 }

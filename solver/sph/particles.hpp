@@ -65,6 +65,7 @@ struct Rates {
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)
   Tensor L;       // velocity gradient, L_ij = d v_j / d x_i (model.md §0)
   Tensor A;       // gradient correction -G^-1 per particle (identity without correction), from the last kinematic pass
+  Field anvil_v2; // m^2/s^2: twice the specific kinetic energy the anvil took in the step (run/integrators/anvil.hpp)
   void resize(std::size_t count);
 };
 

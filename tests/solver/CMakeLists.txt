@@ -7,11 +7,11 @@ target_compile_definitions(test_solver PRIVATE SPH_TAYLOR_EXE="$<TARGET_FILE:sph
 add_dependencies(test_solver sph-taylor)
 gtest_discover_tests(test_solver DISCOVERY_TIMEOUT 60 PROPERTIES LABELS solver)
 
-# The slab decomposition against one rank, in-process, on 2 and 3 ranks (3 slabs on 2 cores: oversubscribed).
+# The slab decomposition against one rank, in-process, on 1 to 4 ranks (more than 2 on 2 cores: oversubscribed).
 add_executable(test_solver_mpi test_solver_mpi.cpp)
 target_link_libraries(test_solver_mpi PRIVATE annsph_solver annsph_test_support GTest::gtest MPI::MPI_CXX)
 target_compile_definitions(test_solver_mpi PRIVATE ANNSPH_SHIPPED_EOS="${CMAKE_SOURCE_DIR}/pipelines/eos/Cu.EOS.ANNp")
-foreach(ranks 2 3)
+foreach(ranks 1 2 3 4)
   add_test(NAME solver_decomposition_${ranks}_ranks
     COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
             ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}

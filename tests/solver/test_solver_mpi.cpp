@@ -1,4 +1,4 @@
-// Run under mpirun (CTest starts it with 2 and 3 ranks): the slab decomposition gives the same
+// Run under mpirun (CTest starts it with 1, 2, 3 and 4 ranks): the slab decomposition gives the same
 // trajectory, bit for bit, as one rank. Every rank also runs the one-rank simulation in-process and
 // compares after gathering. Checks count mismatches instead of asserting, so that no rank leaves a
 // collective call early.
@@ -50,7 +50,11 @@ long mismatches(run::Simulation& dist, const run::Simulation& one) {
 }
 }  // namespace
 
-TEST(Decomposition, RunsOnMoreThanOneRank) { EXPECT_GT(world().size(), 1); }
+TEST(Decomposition, RunsOnTheRanksItWasStartedOn) {
+  int size = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  EXPECT_EQ(world().size(), size);
+}
 
 TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
   const std::vector<std::array<std::string, 3>> cases = {
@@ -70,9 +74,14 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
     EXPECT_EQ(dist.plastic_substeps(), one.plastic_substeps());
     EXPECT_EQ(dist.last_dt(), one.last_dt());
     EXPECT_EQ(mismatches(dist, one), 0);
-    const auto e1 = one.energy_budget(), e2 = dist.energy_budget();  // sums: equal to round-off
-    EXPECT_NEAR(e2.total(), e1.total(), 1e-12 * std::fabs(e1.total()));
-    EXPECT_NEAR(e2.anvil_loss, e1.anvil_loss, 1e-12 * one.initial_kinetic());
+    // the energy sums run in global-id order on any split: equal bit for bit
+    const auto e1 = one.energy_budget(), e2 = dist.energy_budget();
+    EXPECT_EQ(e2.kinetic, e1.kinetic);
+    EXPECT_EQ(e2.internal, e1.internal);
+    EXPECT_EQ(e2.elastic, e1.elastic);
+    EXPECT_EQ(e2.stored, e1.stored);
+    EXPECT_EQ(e2.anvil_loss, e1.anvil_loss);
+    EXPECT_EQ(dist.initial_energy(), one.initial_energy());
   }
 }
 
@@ -85,11 +94,46 @@ TEST(Decomposition, HandingParticlesToOtherRanksMidRunChangesNothing) {
       std::vector<double> cost(world().size(), 1.0);
       cost[0] = s == 30 ? 4.0 : 0.25;
       dist.repartition(parallel::balanced_partition(parallel::block_partition(n, world().size()), cost));
-      EXPECT_NE(dist.partition()[0].size(), n / world().size());
+      if (world().size() > 1) EXPECT_NE(dist.partition()[0].size(), n / world().size());
     }
     EXPECT_FALSE(one.step().has_value() || dist.step().has_value());
   }
+  // particles crossed slab boundaries point to point (every rank but one received some, or sent)
+  const long moved = world().sum(static_cast<long>(dist.migrated()));
+  if (world().size() > 1) EXPECT_GT(moved, 0);
   EXPECT_EQ(mismatches(dist, one), 0);
+  EXPECT_EQ(dist.energy_budget().total(), one.energy_budget().total());
+}
+
+// The split follows pair counts, not seconds: two runs of a scene cut the slabs alike, and a
+// lopsided split is re-cut at the next rebuild after 50 steps.
+TEST(Decomposition, TheBalanceIsTheSameInEveryRun) {
+  auto j = small_scene("dislocation", 150, "leapfrog");
+  run::Simulation a(make(j), world()), b(make(j), world());
+  const std::size_t n = a.particles().n;
+  std::vector<double> cost(world().size(), 1.0);
+  cost[0] = 6.0;  // rank 0 gets a thin slab
+  for (auto* s : {&a, &b}) s->repartition(parallel::balanced_partition(parallel::block_partition(n, world().size()), cost));
+  for (int s = 0; s < 200; ++s) EXPECT_FALSE(a.step().has_value() || b.step().has_value());
+  long differ = 0;
+  for (int r = 0; r < world().size(); ++r)
+    differ += a.partition()[r].first != b.partition()[r].first || a.partition()[r].last != b.partition()[r].last;
+  EXPECT_EQ(differ, 0);
+  if (world().size() > 1) {  // re-cut towards equal pair counts: rank 0's slab grew back
+    const auto thin = parallel::balanced_partition(parallel::block_partition(n, world().size()), cost);
+    EXPECT_GT(a.partition()[0].size(), thin[0].size());
+  }
+  EXPECT_EQ(a.energy_budget().total(), b.energy_budget().total());
+}
+
+TEST(Decomposition, SlabsAreReCutOnlyWhenUnbalanced) {
+  const parallel::SlabPartitioner slabs(0.05);
+  const std::vector<parallel::Range> now = {{0, 100}, {100, 200}};
+  const auto same = slabs.rebalance(now, {100.0, 104.0});
+  EXPECT_EQ(same[0].last, 100u);
+  const auto cut = slabs.rebalance(now, {300.0, 100.0});
+  EXPECT_EQ(cut[0].last, 66u);
+  EXPECT_EQ(slabs.initial(10, 3)[1].first, 3u);
 }
 
 TEST(Decomposition, BalancedPartitionCutsAtEqualCost) {
@@ -232,7 +276,7 @@ TEST(Decomposition, AFailureIsReportedAlikeOnEveryRank) {
   auto j = small_scene("elastic", 50, "symplectic");
   run::Simulation dist(make(j), world());
   for (int s = 0; s < 10; ++s) EXPECT_FALSE(dist.step().has_value());
-  // corrupt two particles owned by different ranks: the lower index is the one reported
+  // corrupt two particles owned by different ranks (on more than one): the lower index is the one reported
   const std::size_t n = dist.particles().n, low = n / 2 + 3, high = n - 5;
   dist.particles().E[low] = std::nan("");
   dist.particles().E[high] = std::nan("");

@@ -22,8 +22,8 @@ StepResult euler_step(StepContext& c, double dt, Drift drift) {
   PhaseTimer t(c.times.integrate);
   const bool euler = drift == Drift::old_velocity;
   const Anvil anvil = c.anvil;
-  double lost = 0;
-#pragma omp parallel for schedule(static) reduction(+ : lost)
+  double* const lost = c.rates.anvil_v2.data();
+#pragma omp parallel for schedule(static)
   for (std::size_t i = p.first; i < p.last; ++i) {
     const double vz_arrival = p.v[2][i];
     for (int d = 0; d < 3; ++d) {
@@ -33,9 +33,9 @@ StepResult euler_step(StepContext& c, double dt, Drift drift) {
     }
     p.rho[i] += r.drho[i] * dt;                  // (32)
     p.E[i] += (r.dE[i] + p.wdot_work[i]) * dt;   // (36)
-    anvil.land_position(p.x[2][i], p.v[2][i], vz_arrival, lost);
+    lost[i] = 0;
+    anvil.land_position(p.x[2][i], p.v[2][i], vz_arrival, lost[i]);
   }
-  out.anvil_v2 = lost;
   return out;
 }
 

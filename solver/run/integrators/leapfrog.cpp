@@ -16,14 +16,14 @@ StepResult Leapfrog::advance(StepContext& c, double dt, double dt_prev, long ste
     // v_{n+1/2} = v_{n-1/2} + a_n (dt_{n-1} + dt_n)/2; the first step starts from v_0 (half kick)
     const double kick = steps == 0 ? 0.5 * dt : 0.5 * (dt_prev + dt);
     const Anvil anvil = c.anvil;
-    double lost = 0;
-#pragma omp parallel for schedule(static) reduction(+ : lost)
+    double* const lost = c.rates.anvil_v2.data();
+#pragma omp parallel for schedule(static)
     for (std::size_t i = p.first; i < p.last; ++i) {
       const double vz_arrival = p.v[2][i];
       for (int d = 0; d < 3; ++d) p.v[d][i] += r.dv[d][i] * kick;
-      anvil.land_velocity(p.x[2][i], p.v[2][i], vz_arrival, dt, lost);
+      lost[i] = 0;
+      anvil.land_velocity(p.x[2][i], p.v[2][i], vz_arrival, dt, lost[i]);
     }
-    out.anvil_v2 = lost;
   }
   {
     PhaseTimer t(c.times.sph);
