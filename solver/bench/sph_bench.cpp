@@ -38,7 +38,7 @@ Timed time_steps(const scene::Scene& sc, const parallel::Comm& comm, int warmup,
   for (int s = 0; s < steps; ++s) sim.step();
   Timed t;
   t.wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  t.n = sim.particles().n;
+  t.n = sim.particles().total;
   t.mpi = comm.seconds_in_mpi() - mpi0;
   t.owned = sim.particles().last - sim.particles().first;
   const run::PhaseTimes& a = sim.phase_times();

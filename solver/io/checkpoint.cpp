@@ -118,7 +118,7 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
   write_atomically_collective(c, path, [&](const std::string& tmp) {
     auto f = create_shared(tmp, c);
     const auto write = [&](const std::string& name, const sph::Field& v, const char* units) {
-      if (v.size() == owned.total)
+      if (v.size() == p.n)  // one value per stored particle
         write_particle_field(f, c, name, owned, v, units);
       else
         f.write(name, v, units);
@@ -131,7 +131,7 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
     const char* ax = "xyz";
     for (int d = 0; d < 3; ++d) write(std::string("/neighbours/x_build_") + ax[d], s.build_positions[d], "m");
     write_state(f, s);
-    f.set_attr("/", "particles", static_cast<double>(p.n));
+    f.set_attr("/", "particles", static_cast<double>(p.total));
     f.set_attr("/", "material", m.name());
     f.set_attr("/", "scene", scene);
     f.set_attr("/", "scene_canonical", id.canonical_json);
@@ -160,9 +160,9 @@ run::RunState read_checkpoint(const std::string& path, const OwnedParticles& sto
                               material::Material& m) {
   const auto f = h5::File::open_read(path);
   const CheckpointRecord r = read_checkpoint_record(path);
-  if (r.particles != p.n || r.material != m.name())
+  if (r.particles != p.total || r.material != m.name())
     throw InputError(path + ": checkpoint was written for another scene: " + std::to_string(r.particles) + " " +
-                     r.material + " particles, the scene has " + std::to_string(p.n) + " " + m.name());
+                     r.material + " particles, the scene has " + std::to_string(p.total) + " " + m.name());
   run::RunState s;
   for (auto& c : s.gradient_correction) c.assign(p.n, 0.0);
   // read everything before replacing anything: an error leaves the simulation as it was built

@@ -61,19 +61,21 @@ Handle memory_space(std::size_t values) {
 
 OwnedParticles owned_particles(const sph::Particles& p) {
   OwnedParticles o;
-  o.total = p.n;
+  o.total = p.total;
   o.local.resize(p.last - p.first);
   std::iota(o.local.begin(), o.local.end(), p.first);
-  o.global.assign(o.local.begin(), o.local.end());
+  o.global.resize(o.local.size());
+  for (std::size_t k = 0; k < o.local.size(); ++k) o.global[k] = p.global(o.local[k]);
   return o;
 }
 
 OwnedParticles stored_particles(const sph::Particles& p) {
   OwnedParticles o;
-  o.total = p.n;
+  o.total = p.total;
   o.local.resize(p.n);
   std::iota(o.local.begin(), o.local.end(), std::size_t{0});
-  o.global.assign(o.local.begin(), o.local.end());
+  o.global.resize(p.n);
+  for (std::size_t k = 0; k < p.n; ++k) o.global[k] = p.global(k);
   return o;
 }
 

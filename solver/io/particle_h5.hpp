@@ -20,9 +20,9 @@ struct OwnedParticles {
   std::vector<std::uint64_t> global;  // their global ids (any order, no repeats)
   std::uint64_t total = 0;            // particles over all ranks: global ids are 0 .. total-1
 };
-// What this rank owns today: [p.first, p.last), local index = global id.
+// What this rank owns: [p.first, p.last), global id = p.base + local index.
 OwnedParticles owned_particles(const sph::Particles& p);
-// What this rank keeps values of (owned and halo), what a restart reads: today every particle.
+// What this rank keeps values of (its slab and the halo window around it), what a restart reads.
 OwnedParticles stored_particles(const sph::Particles& p);
 
 // Collective: every rank calls with the same target and the same `write`, which gets the path of

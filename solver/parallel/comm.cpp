@@ -110,3 +110,22 @@ void Comm::allgather(std::vector<double>& field, const std::vector<Range>& range
 }
 
 }  // namespace annsph::parallel
+
+namespace annsph::parallel {
+
+void Comm::gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
+                  int root) const {
+  if (serial()) {
+    whole.assign(mine, mine + count);
+    return;
+  }
+  const MpiTimer timer(*this);
+  std::vector<int> counts(size_), displs(size_);
+  for (int r = 0; r < size_; ++r)
+    counts[r] = static_cast<int>(ranges[r].size()), displs[r] = static_cast<int>(ranges[r].first);
+  if (rank_ == root) whole.resize(ranges.back().last);
+  MPI_Gatherv(mine, static_cast<int>(count), MPI_DOUBLE, rank_ == root ? whole.data() : nullptr, counts.data(),
+              displs.data(), MPI_DOUBLE, root, comm_);
+}
+
+}  // namespace annsph::parallel

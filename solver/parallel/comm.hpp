@@ -44,6 +44,10 @@ class Comm {
   void ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const;
   // Every rank ends with the whole field: rank r contributes [ranges[r].first, ranges[r].last).
   void allgather(std::vector<double>& field, const std::vector<Range>& ranges) const;
+  // Root ends with the whole field (of ranges.back().last values, in global-id order): rank r sends
+  // its `count` values of the ids [ranges[r].first, ranges[r].last).
+  void gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
+              int root) const;
 
   // Wall seconds this rank spent inside MPI (waiting for the others included), shared by copies.
   double seconds_in_mpi() const { return *mpi_s_; }

@@ -13,13 +13,14 @@ bool near(const double* a, const double* b, double reach) {
 }
 }  // namespace
 
-void Halo::plan(const Comm& comm, const std::vector<Range>& ranges, const std::vector<double>& z, double reach) {
+void Halo::plan(const Comm& comm, std::size_t first, std::size_t last, std::size_t base, const std::vector<double>& z,
+                double reach) {
   peers_.clear();
   received_.clear();
   if (comm.serial()) return;
   const MpiTimer timer(comm);
   const int me = comm.rank(), nr = comm.size();
-  const Range own = ranges[me];
+  const Range own{first, last};
   double ext[2] = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (std::size_t i = own.first; i < own.last; ++i) ext[0] = std::min(ext[0], z[i]), ext[1] = std::max(ext[1], z[i]);
   std::vector<double> all(2 * nr);
@@ -29,7 +30,7 @@ void Halo::plan(const Comm& comm, const std::vector<Range>& ranges, const std::v
     Peer p{r, {}, {}};
     const double lo = all[2 * r] - reach, hi = all[2 * r + 1] + reach;
     for (std::size_t i = own.first; i < own.last; ++i)
-      if (z[i] >= lo && z[i] <= hi) p.send.push_back(static_cast<std::uint32_t>(i));
+      if (z[i] >= lo && z[i] <= hi) p.send.push_back(static_cast<std::uint32_t>(base + i));
     peers_.push_back(std::move(p));
   }
   std::vector<MPI_Request> req(peers_.size());
@@ -46,6 +47,14 @@ void Halo::plan(const Comm& comm, const std::vector<Range>& ranges, const std::v
     received_.insert(received_.end(), p.recv.begin(), p.recv.end());
   }
   MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+}
+
+void Halo::localise(std::size_t base) {
+  const auto shift = [base](std::vector<std::uint32_t>& v) {
+    for (auto& i : v) i = static_cast<std::uint32_t>(i - base);
+  };
+  for (auto& p : peers_) shift(p.send), shift(p.recv);
+  shift(received_);
 }
 
 std::size_t Halo::sent() const {

@@ -17,18 +17,25 @@ namespace annsph::parallel {
 
 class Halo {
  public:
-  // z: the axis coordinate of every particle (valid for the ones this rank owns).
-  void plan(const Comm& comm, const std::vector<Range>& ranges, const std::vector<double>& z, double reach);
-  // Owners' values of these fields (each indexed by particle) into the halo copies.
+  // z: the axis coordinate by local index; this rank owns the local indices [first, last), local
+  // index i being global id base + i. Leaves the lists as global ids until localise().
+  void plan(const Comm& comm, std::size_t first, std::size_t last, std::size_t base, const std::vector<double>& z,
+            double reach);
+  // The global ids the halo spans, [lo, hi) (lo = hi: no halo).
+  std::size_t lowest() const { return received_.empty() ? 0 : received_.front(); }
+  std::size_t highest() const { return received_.empty() ? 0 : received_.back() + 1; }
+  // The lists in local indices of a storage whose index 0 is global id base.
+  void localise(std::size_t base);
+  // Owners' values of these fields (each indexed by local index) into the halo copies.
   void exchange(const Comm& comm, std::span<std::vector<double>* const> fields) const;
-  // The halo's particle indices, ascending.
+  // The halo's particles, ascending (local indices after localise()).
   const std::vector<std::uint32_t>& received() const { return received_; }
   std::size_t sent() const;
 
  private:
   struct Peer {
     int rank;
-    std::vector<std::uint32_t> send, recv;
+    std::vector<std::uint32_t> send, recv;  // local indices (global ids from plan() to localise())
   };
   std::vector<Peer> peers_;
   std::vector<std::uint32_t> received_;

@@ -11,7 +11,7 @@ Range overlap(const Range& a, const Range& b) {
 }
 }  // namespace
 
-std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to,
+std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to, std::size_t base,
                     std::span<std::vector<double>* const> fields) {
   if (comm.serial()) return 0;
   const MpiTimer timer(comm);
@@ -41,7 +41,8 @@ std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std:
   for (auto& m : out) {
     m.buf.resize(m.ids.size() * nf);
     for (std::size_t f = 0; f < nf; ++f)
-      std::copy(live[f]->begin() + m.ids.first, live[f]->begin() + m.ids.last, m.buf.begin() + f * m.ids.size());
+      std::copy(live[f]->begin() + (m.ids.first - base), live[f]->begin() + (m.ids.last - base),
+                m.buf.begin() + f * m.ids.size());
     req.emplace_back();
     MPI_Isend(m.buf.data(), static_cast<int>(m.buf.size()), MPI_DOUBLE, m.rank, kMigrateTag, comm.handle(), &req.back());
   }
@@ -49,7 +50,8 @@ std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std:
   std::size_t received = 0;
   for (const auto& m : in) {
     for (std::size_t f = 0; f < nf; ++f)
-      std::copy(m.buf.begin() + f * m.ids.size(), m.buf.begin() + (f + 1) * m.ids.size(), live[f]->begin() + m.ids.first);
+      std::copy(m.buf.begin() + f * m.ids.size(), m.buf.begin() + (f + 1) * m.ids.size(),
+                live[f]->begin() + (m.ids.first - base));
     received += m.ids.size();
   }
   return received;

@@ -10,9 +10,10 @@
 
 namespace annsph::parallel {
 
-// fields: indexed by global id; the empty ones (state a material does not have) are skipped.
-// Collective. Returns the number of particles this rank received.
-std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to,
+// from, to: global ids; fields: indexed by global id - base, holding this rank's `from` block and
+// room for its `to` block; the empty ones (state a material does not have) are skipped. Collective.
+// Returns the number of particles this rank received.
+std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to, std::size_t base,
                     std::span<std::vector<double>* const> fields);
 
 }  // namespace annsph::parallel

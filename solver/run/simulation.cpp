@@ -18,9 +18,10 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   material_ = material::make_material(scene_.material);
   integrator_ = make_integrator(scene_.integrator);
   sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);  // every rank places all, identically
-  ranges_ = partitioner_->initial(p_.n, comm_.size());
+  ranges_ = partitioner_->initial(p_.total, comm_.size());
   p_.first = ranges_[comm_.rank()].first;
   p_.last = ranges_[comm_.rank()].last;
+  rebase(p_.first, p_.last - p_.first);  // keeps its own slab (the halo joins at the list build)
   p_.kernel_scale =
       scene_.kernel_normalisation == sph::KernelNormalisation::lattice ? 1.0 / sph::bcc_gradient_normalisation() : 1.0;
   const material::InitialState init = eos_->zero_pressure_state(scene_.T0);  // P = 0 at T0
@@ -32,8 +33,8 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   rates_.resize(p_.n);
   material_->initialise(p_, scene_.orientation_seed);
   stats_.eos_out_of_range += eos_->evaluate(p_);
-  gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter);
-  energy_.initial_kinetic = diagnostics().kinetic;  // every rank holds the whole initial state
+  gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter, reduce_min(), reduce_max());
+  energy_.initial_kinetic = diagnostics().kinetic;
   energy_.initial_total = energy_budget().total();
   build_neighbours(p_.x);
   exchange(force_fields());
@@ -42,7 +43,6 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
 }
 
 RunState Simulation::run_state() {
-  sync_state();
   return {clock_, energy_, stats_, gauge_, rates_.A, nl_.build_positions()};
 }
 
@@ -51,28 +51,55 @@ void Simulation::restore(RunState s) {
   energy_ = s.energy;
   gauge_ = s.gauge;
   if (s.gradient_correction[0].size() == p_.n) rates_.A = std::move(s.gradient_correction);
-  synced_ = false;
+  whole_at_ = -1;
   if (!s.eos_state) eos_->evaluate(p_);  // an older checkpoint: for the owned particles only
-  if (s.build_positions[0].size() == p_.n) build_neighbours(s.build_positions);
-  else build_neighbours(p_.x);  // state without build positions: same physics, round-off differs
+  if (s.build_positions[0].size() == p_.n) {
+    nl_.build_positions() = std::move(s.build_positions);  // stored with the particles from here on
+    build_neighbours(nl_.build_positions());
+  } else {
+    build_neighbours(p_.x);  // state without build positions: same physics, round-off differs
+  }
   stats_ = s.stats;             // the rebuild reconstructs the stored list: not a build of the run
 }
 
+// Collective; the sums in global-id order, as one rank forms them.
 Diagnostics Simulation::diagnostics() const {
-  Diagnostics d;  // every particle: after sync_state() on more than one rank
+  Diagnostics d;
   d.min_density = 1e300;
-  for (std::size_t i = 0; i < p_.n; ++i) {
-    const double v2 = p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
-    d.kinetic += 0.5 * p_.mass * v2;
-    d.internal += p_.mass * p_.E[i];
+  double acc[2] = {0, 0};  // kinetic, internal
+  comm_.ordered_sum(acc, [&](std::span<double> a) {
+    double kinetic = a[0], internal = a[1];
+    for (std::size_t i = p_.first; i < p_.last; ++i) {
+      const double v2 = p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
+      kinetic += 0.5 * p_.mass * v2;
+      internal += p_.mass * p_.E[i];
+    }
+    a[0] = kinetic, a[1] = internal;
+  });
+  d.kinetic = acc[0], d.internal = acc[1];
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
     double S[9];
     for (int k = 0; k < 9; ++k) S[k] = p_.S[k][i];
     d.max_von_mises = std::max(d.max_von_mises, material::von_mises(S));
     d.max_temperature = std::max(d.max_temperature, p_.T[i]);
     d.min_density = std::min(d.min_density, p_.rho[i]);
   }
+  d.max_von_mises = comm_.max(d.max_von_mises);
+  d.max_temperature = comm_.max(d.max_temperature);
+  d.min_density = comm_.min(d.min_density);
   return d;
 }
+
+sph::RodGauge::Reduce Simulation::reduce_min() const {
+  if (comm_.serial()) return {};
+  return [this](double v) { return comm_.min(v); };
+}
+sph::RodGauge::Reduce Simulation::reduce_max() const {
+  if (comm_.serial()) return {};
+  return [this](double v) { return comm_.max(v); };
+}
+double Simulation::rod_length() const { return gauge_.length(p_, reduce_min(), reduce_max()); }
+double Simulation::face_diameter() const { return gauge_.face_diameter(p_, reduce_min(), reduce_max()); }
 
 // The sums below run in ascending global id on any rank and thread count (Comm::ordered_sum), so the
 // energies, and the stop decision taken on the kinetic energy, are the same bit for bit everywhere.
@@ -187,7 +214,7 @@ StepContext Simulation::step_context() {
 }
 
 std::optional<Failure> Simulation::step() {
-  synced_ = false;
+  whole_at_ = -1;
   {
     PhaseTimer t(times_.neighbours);
     update_neighbours();

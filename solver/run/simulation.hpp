@@ -40,25 +40,30 @@ struct Diagnostics {
   double max_von_mises = 0, max_temperature = 0, min_density = 0;
 };
 
-// With more than one rank (parallel/comm.hpp) each rank advances a slab of the rod and mirrors its
-// halo; every decision (step size, neighbour rebuilds, stops, failures) is reduced exactly, so the
-// trajectory is the same bit for bit on any rank and thread count. Members marked "collective" must
-// be called by every rank; diagnostics() and the gauge read every particle and need sync_state() first.
+// With more than one rank (parallel/comm.hpp) each rank stores and advances a slab of the rod and
+// mirrors its halo; every decision (step size, neighbour rebuilds, stops, failures) is reduced
+// exactly and every sum runs in global-id order, so the trajectory and the energies are the same bit
+// for bit on any rank and thread count. Members marked "collective" must be called by every rank.
 class Simulation {
  public:
   explicit Simulation(scene::Scene s, parallel::Comm comm = {});
   const parallel::Comm& comm() const { return comm_; }
-  // collective: every rank gets the current state of every particle (for outputs and checkpoints)
-  void sync_state();
+  // collective: the current state of every particle on `root` (x, v, rho, E, P, T, u, w, S: what
+  // the text snapshot and the shape measurement read), in global-id order; other ranks get an empty
+  // set. One rank: its own particles, no copy. O(n) memory on root: for outputs at the end.
+  const sph::Particles& whole(int root = 0);
   // collective: hands the particles to the ranks as given, at any step (the trajectory does not change)
   void repartition(const std::vector<parallel::Range>& ranges);
   const std::vector<parallel::Range>& partition() const { return ranges_; }
   std::size_t migrated() const { return stats_migrated_; }  // particles this rank received in hand-overs
   const scene::Scene& scene() const { return scene_; }
+  // This rank's particles (p.first .. p.last owned, p.halo mirrored; local index = global id - p.base).
   sph::Particles& particles() { return p_; }
   const sph::Particles& particles() const { return p_; }
   material::Material& material() { return *material_; }
   const sph::RodGauge& gauge() const { return gauge_; }
+  double rod_length() const;     // m, collective (the gauge over every rank's particles)
+  double face_diameter() const;  // m, collective
 
   // collective: advances one step; returns a Failure if the new state is bad (the caller keeps the
   // last checkpoint)
@@ -73,7 +78,7 @@ class Simulation {
   long plastic_substeps() const { return stats_.plastic_substeps; }
   long neighbour_builds() const { return stats_.neighbour_builds; }
   double peak_face_strain_rate() const { return stats_.peak_face_strain_rate; }
-  Diagnostics diagnostics() const;     // all particles: after sync_state()
+  Diagnostics diagnostics() const;     // collective
   EnergyBudget energy_budget() const;  // collective
   double max_temperature() const;      // collective
   double kinetic_energy() const;       // J, collective
@@ -81,8 +86,10 @@ class Simulation {
   bool rod_at_rest() const;     // collective
   bool rod_left_anvil() const;  // collective
   const sph::NeighbourList& neighbours() const { return nl_; }
+  // Bytes this rank holds per kind of array (allocated capacity), for the memory accounts.
+  std::vector<std::pair<std::string, std::size_t>> storage_bytes() const;
 
-  // collective: the whole run state, on every rank (gathers the particles first: sync_state)
+  // the run state; its per-particle fields are this rank's stored particles
   RunState run_state();
   // collective: continues from a run state, once the particle fields and the material's internal
   // variables are restored (io/checkpoint.hpp); the list is rebuilt at its stored build positions
@@ -96,6 +103,12 @@ class Simulation {
   StepContext step_context();
   void exchange(const std::vector<sph::Field*>& fields);
   void build_neighbours(sph::Vec3Field& x);
+  // Stores the global ids [base, base + n) from here on: every per-particle array is cut or
+  // widened to them, keeping the values of the ids stored before (new ones: zero).
+  void rebase(std::size_t base, std::size_t n);
+  std::vector<sph::Field*> stored_fields();  // every per-particle array
+  sph::RodGauge::Reduce reduce_min() const;
+  sph::RodGauge::Reduce reduce_max() const;
   void update_neighbours();
   void balance();
   void hand_over(const std::vector<parallel::Range>& ranges);
@@ -123,7 +136,8 @@ class Simulation {
   EnergyAccounts energy_;
   RunStats stats_;
   PhaseTimes times_;
-  bool synced_ = false;  // every rank holds the whole current state (sync_state)
+  sph::Particles whole_;  // whole(): the gathered state, on the root
+  long whole_at_ = -1;    // the step whole_ holds (the state changes only in step())
   long balanced_at_ = 0;
   std::size_t stats_migrated_ = 0;
 };

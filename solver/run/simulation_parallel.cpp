@@ -22,15 +22,49 @@ void Simulation::exchange(const std::vector<sph::Field*>& fields) {
 }
 
 // The halo is planned at the positions the list is built at, and those positions exchanged first,
-// so that a rank sees every candidate within the cutoff of its own particles.
+// so that a rank sees every candidate within the cutoff of its own particles. The storage is then
+// cut to the slab and this halo.
 void Simulation::build_neighbours(sph::Vec3Field& x) {
   if (!comm_.serial()) {
-    halo_.plan(comm_, ranges_, x[2], 2 * p_.h + nl_.skin());
+    halo_.plan(comm_, p_.first, p_.last, p_.base, x[2], 2 * p_.h + nl_.skin());
+    std::size_t lo = p_.base + p_.first, hi = p_.base + p_.last;
+    if (!halo_.received().empty()) lo = std::min(lo, halo_.lowest()), hi = std::max(hi, halo_.highest());
+    rebase(lo, hi - lo);
+    halo_.localise(p_.base);
     p_.halo = halo_.received();
     halo_.exchange(comm_, std::vector<sph::Field*>{&x[0], &x[1], &x[2]});
   }
   nl_.build_at(p_, x);
   ++stats_.neighbour_builds;
+}
+
+std::vector<sph::Field*> Simulation::stored_fields() {
+  std::vector<sph::Field*> f;
+  for (auto* v : {&p_.x, &p_.v, &nl_.build_positions(), &rates_.dv})
+    for (auto& c : *v) f.push_back(&c);
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.K, &p_.c, &p_.wdot_work, &rates_.drho, &rates_.dE, &rates_.anvil_v2})
+    f.push_back(s);
+  for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.L, &rates_.A})
+    for (auto& c : *t) f.push_back(&c);
+  for (auto* s : material_->state()) f.push_back(s);
+  return f;
+}
+
+void Simulation::rebase(std::size_t base, std::size_t n) {
+  if (base == p_.base && n == p_.n) return;
+  const std::size_t old_base = p_.base, old_n = p_.n;
+  const std::size_t lo = std::max(base, old_base), hi = std::min(base + n, old_base + old_n);
+  for (sph::Field* f : stored_fields()) {
+    if (f->size() != old_n) continue;  // not kept per particle (a material without this state)
+    sph::Field g(n, 0.0);
+    if (lo < hi) std::copy(f->begin() + (lo - old_base), f->begin() + (hi - old_base), g.begin() + (lo - base));
+    *f = std::move(g);
+  }
+  p_.first = p_.first + old_base - base;
+  p_.last = p_.last + old_base - base;
+  p_.base = base;
+  p_.n = n;
+  p_.halo.clear();  // planned again at the build that follows
 }
 
 void Simulation::update_neighbours() {
@@ -69,13 +103,17 @@ std::vector<sph::Field*> Simulation::state_fields() {
   return f;
 }
 
-// Point to point: the old owners send the particles that change hands to their new owners.
+// Point to point: the old owners send the particles that change hands to their new owners. The
+// storage first widens to take them; the build that follows cuts it to the new slab and its halo.
 void Simulation::hand_over(const std::vector<parallel::Range>& ranges) {
+  const parallel::Range mine = ranges[comm_.rank()];
+  const std::size_t lo = std::min(p_.base, mine.first), hi = std::max(p_.base + p_.n, mine.last);
+  rebase(lo, hi - lo);
   const std::vector<sph::Field*> f = state_fields();
-  stats_migrated_ += parallel::migrate(comm_, ranges_, ranges, f);
+  stats_migrated_ += parallel::migrate(comm_, ranges_, ranges, p_.base, f);
   ranges_ = ranges;
-  p_.first = ranges_[comm_.rank()].first;
-  p_.last = ranges_[comm_.rank()].last;
+  p_.first = mine.first - p_.base;
+  p_.last = mine.last - p_.base;
 }
 
 void Simulation::repartition(const std::vector<parallel::Range>& ranges) {
@@ -85,24 +123,65 @@ void Simulation::repartition(const std::vector<parallel::Range>& ranges) {
   build_neighbours(nl_.build_positions());
 }
 
-// What outputs and checkpoints read. A row, a snapshot and a checkpoint often fall on the same step:
-// only the first gathers (the state changes only in step()).
-void Simulation::sync_state() {
-  if (comm_.serial() || synced_) return;
-  for (auto* field : state_fields())
-    if (field->size() == p_.n) comm_.allgather(*field, ranges_);
-  synced_ = true;
+std::vector<std::pair<std::string, std::size_t>> Simulation::storage_bytes() const {
+  const auto bytes = [](std::initializer_list<const sph::Field*> fs) {
+    std::size_t b = 0;
+    for (const auto* f : fs) b += 8 * f->capacity();
+    return b;
+  };
+  const auto many = [](const auto& arrays) {
+    std::size_t b = 0;
+    for (const auto& f : arrays) b += 8 * f.capacity();
+    return b;
+  };
+  const auto& p = p_;
+  const auto& r = rates_;
+  std::size_t mat = 0;
+  for (const auto* f : const_cast<material::Material&>(*material_).state()) mat += 8 * f->capacity();
+  return {
+      {"positions, velocities", many(p.x) + many(p.v)},
+      {"scalars (rho E P T K c heating)", bytes({&p.rho, &p.E, &p.P, &p.T, &p.K, &p.c, &p.wdot_work})},
+      {"tensors u w S", many(p.u) + many(p.w) + many(p.S)},
+      {"rates dv drho dE anvil", many(r.dv) + bytes({&r.drho, &r.dE, &r.anvil_v2})},
+      {"velocity gradient L", many(r.L)},
+      {"gradient correction A", many(r.A)},
+      {"pair fields (packed neighbours)", 8 * (r.pair_data.data.capacity() + r.pair_data_full.data.capacity())},
+      {"neighbour list", nl_.list_bytes()},
+      {"build positions", many(nl_.build_positions())},
+      {"material state", mat},
+  };
+}
+
+const sph::Particles& Simulation::whole(int root) {
+  if (comm_.serial()) return p_;
+  if (whole_at_ == clock_.steps) return whole_;
+  whole_at_ = clock_.steps;
+  const bool here = comm_.rank() == root;
+  whole_ = sph::Particles{};
+  whole_.mass = p_.mass, whole_.h = p_.h, whole_.kernel_scale = p_.kernel_scale;
+  if (here) whole_.resize(p_.total);
+  else whole_.total = p_.total;
+  std::vector<sph::Field*> mine, all;
+  for (auto* v : {&p_.x, &p_.v}) for (auto& c : *v) mine.push_back(&c);
+  for (auto* v : {&whole_.x, &whole_.v}) for (auto& c : *v) all.push_back(&c);
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T}) mine.push_back(s);
+  for (auto* s : {&whole_.rho, &whole_.E, &whole_.P, &whole_.T}) all.push_back(s);
+  for (auto* t : {&p_.u, &p_.w, &p_.S}) for (auto& c : *t) mine.push_back(&c);
+  for (auto* t : {&whole_.u, &whole_.w, &whole_.S}) for (auto& c : *t) all.push_back(&c);
+  for (std::size_t k = 0; k < mine.size(); ++k)
+    comm_.gather(mine[k]->data() + p_.first, p_.last - p_.first, *all[k], ranges_, root);
+  return whole_;
 }
 
 // The failure of the lowest particle index over all ranks: what one rank would have reported.
 std::optional<Failure> Simulation::agree(std::optional<Failure> local) const {
   if (comm_.serial()) return local;
   const std::uint64_t none = ~std::uint64_t{0};
-  const std::uint64_t first = comm_.min(local ? static_cast<std::uint64_t>(local->particle) : none);
-  if (first == none) return std::nullopt;
+  const std::uint64_t first = comm_.min(local ? static_cast<std::uint64_t>(p_.global(local->particle)) : none);
+  if (first == none) return std::nullopt;  // (the particles are reported by global id)
   int owner = 0;
   while (!ranges_[owner].contains(first)) ++owner;
-  Failure f = local && local->particle == first ? *local : Failure{};
+  Failure f = local && p_.global(local->particle) == first ? *local : Failure{};
   comm_.bcast(f.quantity, owner);
   comm_.bcast(f.detail, owner);
   f.step = clock_.steps;

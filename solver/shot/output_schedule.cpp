@@ -52,9 +52,8 @@ void OutputSchedule::snapshot(const std::string& stem) {
     if (writer_) io::write_snapshot_series_xdmf(folder.string());
   }
   if (sc.snapshot_xyz) {
-    sim_.sync_state();
-    if (writer_)
-      io::write_snapshot_xyz((folder / (stem + ".xyz")).string(), sim_.particles(), sim_.time(), sc.snapshot_fields);
+    const sph::Particles& whole = sim_.whole();  // collective: gathered on rank 0
+    if (writer_) io::write_snapshot_xyz((folder / (stem + ".xyz")).string(), whole, sim_.time(), sc.snapshot_fields);
   }
 }
 
@@ -79,14 +78,14 @@ void OutputSchedule::after_step() {
 
 void OutputSchedule::progress() {
   next_progress_ = wall_.seconds() + sim_.scene().progress_every_s;
-  sim_.sync_state();
   const double ke = sim_.diagnostics().kinetic;
+  const double L = sim_.rod_length(), D = sim_.face_diameter();
   const double frac = sim_.time() / sim_.scene().end_time, wall = wall_.seconds();
   if (writer_)
     std::printf("sph-taylor: t = %7.2f us  step %8ld  dt %.3g s  KE %.3g of initial  L = %.3f mm  D = %.3f mm  "
                 "wall %.0f s  (end time in <= %.0f s)\n",
                 sim_.time() * 1e6, sim_.steps(), sim_.last_dt(), ke / sim_.initial_kinetic(),
-                sim_.gauge().length(sim_.particles()) * 1e3, sim_.gauge().face_diameter(sim_.particles()) * 1e3, wall,
+                L * 1e3, D * 1e3, wall,
                 frac > 0 ? wall * (1 - frac) / frac : 0.0);
   std::fflush(stdout);
 }

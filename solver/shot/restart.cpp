@@ -10,7 +10,7 @@
 namespace annsph::shot {
 
 void save_checkpoint(const std::string& path, run::Simulation& sim) {
-  const run::RunState s = sim.run_state();  // gathers the particles (for what follows a checkpoint)
+  const run::RunState s = sim.run_state();  // each rank writes its own particles
   io::write_checkpoint(path, sim.comm(), io::owned_particles(sim.particles()), sim.particles(), sim.material(), s,
                        sim.scene().source.dump(), scene::scene_identity(sim.scene()));
 }

@@ -62,7 +62,10 @@ ShotOutcome run_shot(run::Simulation& sim, const std::string& dir, bool resumed,
   }
   outputs.finish();
   const auto& sc = sim.scene();
-  const measure::ShotShape shape = measure::measure_shape(sim.particles(), sc.length, sc.diameter, sc.spacing);
+  const sph::Particles& whole = sim.whole();  // collective: gathered on rank 0, which writes
+  const measure::ShotShape shape = sim.comm().rank() == 0
+                                       ? measure::measure_shape(whole, sc.length, sc.diameter, sc.spacing)
+                                       : measure::ShotShape{};
   out.summary = shot_summary(sim, shape, out.end_reason, wall.seconds(), outputs.seconds());
   if (sim.comm().rank() == 0) {
     write_profile_csv((fs::path(dir) / "profile.csv").string(), shape);

@@ -14,7 +14,7 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
   const auto& sc = sim.scene();
   const run::Diagnostics d = sim.diagnostics();
   const auto& p = sim.particles();
-  const double Lf = sim.gauge().length(p), Df = sim.gauge().face_diameter(p);
+  const double Lf = sim.rod_length(), Df = sim.face_diameter();
   const auto& pt = sim.phase_times();
   const run::EnergyBudget eb = sim.energy_budget();
   const run::RunStats& st = sim.stats();
@@ -35,7 +35,7 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
       {"final_max_temperature_K", d.max_temperature},
       {"stop_time_s", sim.time()},
       {"steps", sim.steps()},
-      {"particles", p.n},
+      {"particles", p.total},
       {"eos_out_of_range_queries", st.eos_out_of_range},
       {"plasticity_substeps", st.plastic_substeps},
       {"neighbour_builds", st.neighbour_builds},
@@ -49,7 +49,7 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
       {"time_per_phase_s",
        {{"neighbours", pt.neighbours}, {"eos", pt.eos}, {"sph_sums", pt.sph}, {"material", pt.material},
         {"integrate", pt.integrate}, {"output", output_s}}},
-      {"ns_per_particle_step", 1e9 * wall_s / std::max<double>(1, static_cast<double>(p.n) * sim.steps())},
+      {"ns_per_particle_step", 1e9 * wall_s / std::max<double>(1, static_cast<double>(p.total) * sim.steps())},
       {"scene", sc.source},
       {"provenance", provenance_record("sph-taylor")}};
 }

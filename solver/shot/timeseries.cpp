@@ -41,13 +41,12 @@ Timeseries::Timeseries(const std::string& dir, bool writer, bool resumed, double
 }
 
 void Timeseries::row(run::Simulation& sim) {
-  sim.sync_state();
+  const run::Diagnostics d = sim.diagnostics();  // collective
+  const double L = sim.rod_length(), D = sim.face_diameter();
   if (!writer_) return;
-  const run::Diagnostics d = sim.diagnostics();
   char b[256];
-  std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal,
-                sim.gauge().length(sim.particles()), sim.gauge().face_diameter(sim.particles()), d.max_von_mises,
-                d.max_temperature);
+  std::snprintf(b, sizeof b, "%.9e,%.9e,%.9e,%.9e,%.9e,%.6e,%.6e\n", sim.time(), d.kinetic, d.internal, L, D,
+                d.max_von_mises, d.max_temperature);
   *out_ << b << std::flush;  // a killed run keeps its history up to the last row
 }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <numbers>
 
 namespace annsph::sph {
@@ -14,6 +15,14 @@ double rod_particle_count(double length_m, double diameter_m, double spacing_m) 
 double shot_memory_bytes(double particles) {
   constexpr double kPerParticle = 1600, kBase = 64e6;
   return kBase + kPerParticle * particles;
+}
+
+double shot_memory_bytes(double length_m, double diameter_m, double spacing_m, int ranks) {
+  const double n = rod_particle_count(length_m, diameter_m, spacing_m);
+  if (ranks <= 1) return shot_memory_bytes(n);
+  const double planes = std::max(1.0, length_m / (spacing_m / 2));
+  const double halo = std::min(n, 10 * n / planes);
+  return ranks * shot_memory_bytes(n / ranks + halo);
 }
 
 double machine_memory_bytes() {

@@ -9,9 +9,13 @@ namespace annsph::sph {
 double rod_particle_count(double length_m, double diameter_m, double spacing_m);
 
 // Bytes for that many particles on one rank: the state, the pair-field copies, the material's
-// internal variables and the neighbour lists (about 1.4 kB a particle measured on a dislocation
-// shot with the leapfrog integrator; 1.6 kB taken), plus a fixed base.
+// internal variables and the neighbour lists (figures: bench/results/local_storage.md), plus a
+// fixed base.
 double shot_memory_bytes(double particles);
+
+// Bytes for the rod on `ranks` ranks together: each stores its slab and a halo of up to ten lattice
+// planes (five on each side: the reach 2h + skin is under 2.5 h, planes are h/2 apart).
+double shot_memory_bytes(double length_m, double diameter_m, double spacing_m, int ranks);
 
 // Physical memory of this machine in bytes (0 if unknown).
 double machine_memory_bytes();

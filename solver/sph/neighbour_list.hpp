@@ -44,7 +44,7 @@ class NeighbourList {
     displacement_sum(p, s);
     sum_over_ranks(s);
     double c[3];
-    mean_displacement(s, p.n, c);
+    mean_displacement(s, p.total, c);
     return any_rank(moved(p, c));
   }
   // Displacement since the build of the owned particles, summed exactly (fixed point, 2^-40 m):
@@ -65,6 +65,11 @@ class NeighbourList {
   const std::uint8_t* window_mask() const { return window_mask_.data(); }
   std::size_t windows() const { return window_first_.size(); }
   long builds() const { return builds_; }
+  // bytes held by the lists (pair indices, windows, offsets; not the build positions)
+  std::size_t list_bytes() const {
+    return 4 * (offset_.capacity() + index_.capacity() + window_offset_.capacity() + window_first_.capacity()) +
+           window_mask_.capacity();
+  }
   double skin() const { return skin_; }
 
  private:

@@ -3,7 +3,8 @@
 namespace annsph::sph {
 
 void Particles::resize(std::size_t count) {
-  n = count;
+  n = total = count;
+  base = 0;
   first = 0, last = count;
   halo.clear();
   for (auto* f : {&x, &v})

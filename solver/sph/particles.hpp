@@ -15,7 +15,9 @@ using Vec3Field = std::array<Field, 3>;
 using Tensor = std::array<Field, 9>;
 
 struct Particles {
-  std::size_t n = 0;
+  std::size_t n = 0;      // stored on this rank: local indices 0 .. n-1
+  std::size_t total = 0;  // in the whole rod: global ids 0 .. total-1
+  std::size_t base = 0;   // the global id of local index 0: this rank stores the ids base .. base+n-1
   double mass = 0;     // kg, identical for all particles (BCC lattice, rho0 h^3 / 2)
   double h = 0;        // m, smoothing length = lattice period (model.md §6.1)
   double kernel_scale = 1;  // f is multiplied by this (sph/kernel_normalisation.hpp)
@@ -24,12 +26,18 @@ struct Particles {
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
   Tensor u, w, S;      // total strain, plastic strain, stress deviator (Pa)
   Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (model.md eq. (36))
-  // Domain decomposition (parallel/): this process advances the particles [first, last) and
-  // mirrors the halo, particles other ranks own that its own interact with. Every array keeps the
-  // global indexing (length n); outside these two sets its values are stale. One rank: [0, n).
+  // Domain decomposition (parallel/): this process advances the particles [first, last) (local
+  // indices) and mirrors the halo (local indices, ascending), particles other ranks own that its
+  // own interact with. A rank stores the consecutive global ids from its lowest halo particle to its
+  // highest, its slab and the halo on either side (a slab of the rod is a block of ids); the few ids
+  // in that window that are neither (a particle of the halo planes that is out of reach) hold stale
+  // values nobody reads. Local index = global id - base, so a particle's neighbours keep their order
+  // and their windows of consecutive indices (sph/neighbour_list.hpp). One rank: base 0, [0, n).
   std::size_t first = 0, last = 0;
   std::vector<std::uint32_t> halo;
+  std::size_t global(std::size_t i) const { return base + i; }
 
+  // count particles, all stored here (base 0, n = total)
   void resize(std::size_t count);
 };
 

@@ -27,23 +27,28 @@ void place_rod(Particles& p, double L, double D, double h) {
 }
 
 namespace {
-double extent_z(const Particles& p) {
-  const auto [lo, hi] = std::minmax_element(p.x[2].begin(), p.x[2].end());
-  return *hi - *lo;
+double over(const RodGauge::Reduce& r, double v) { return r ? r(v) : v; }
+double extent_z(const Particles& p, const RodGauge::Reduce& min, const RodGauge::Reduce& max) {
+  const auto [lo, hi] = std::minmax_element(p.x[2].begin() + p.first, p.x[2].begin() + p.last);
+  return over(max, *hi) - over(min, *lo);
 }
-double face_radius(const Particles& p) {
-  const double zmin = *std::min_element(p.x[2].begin(), p.x[2].end());
+double face_radius(const Particles& p, const RodGauge::Reduce& min, const RodGauge::Reduce& max) {
+  const double zmin = over(min, *std::min_element(p.x[2].begin() + p.first, p.x[2].begin() + p.last));
   double r2 = 0;
-  for (std::size_t i = 0; i < p.n; ++i)
+  for (std::size_t i = p.first; i < p.last; ++i)
     if (p.x[2][i] < zmin + 0.5 * p.h) r2 = std::max(r2, p.x[0][i] * p.x[0][i] + p.x[1][i] * p.x[1][i]);
-  return std::sqrt(r2);
+  return std::sqrt(over(max, r2));
 }
 }  // namespace
 
-RodGauge RodGauge::calibrate(const Particles& p, double L0, double D0) {
-  return {L0 - extent_z(p), D0 - 2 * face_radius(p)};
+RodGauge RodGauge::calibrate(const Particles& p, double L0, double D0, const Reduce& min, const Reduce& max) {
+  return {L0 - extent_z(p, min, max), D0 - 2 * face_radius(p, min, max)};
 }
-double RodGauge::length(const Particles& p) const { return extent_z(p) + dz_offset; }
-double RodGauge::face_diameter(const Particles& p) const { return 2 * face_radius(p) + dd_offset; }
+double RodGauge::length(const Particles& p, const Reduce& min, const Reduce& max) const {
+  return extent_z(p, min, max) + dz_offset;
+}
+double RodGauge::face_diameter(const Particles& p, const Reduce& min, const Reduce& max) const {
+  return 2 * face_radius(p, min, max) + dd_offset;
+}
 
 }  // namespace annsph::sph

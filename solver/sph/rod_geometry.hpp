@@ -1,6 +1,8 @@
 #pragma once
 // The rod as SPH particles on a BCC lattice of period h (model.md §6.1), and the measurement of
 // its length and impact-face diameter (model.md §9).
+#include <functional>
+
 #include "particles.hpp"
 
 namespace annsph::sph {
@@ -15,11 +17,14 @@ void place_rod(Particles& p, double length, double diameter, double h);
 // rod, so the undeformed rod measures exactly L0 and D0:
 //   length   = (max z - min z) + (L0 - initial extent)
 //   diameter = 2 (max radius among particles within h/2 of the lowest plane) + (D0 - initial value)
+// Each reads the particles this rank owns, [p.first, p.last); over several ranks, min and max
+// reduce a value over the ranks (exact, so the readings are the same on any rank count).
 struct RodGauge {
+  using Reduce = std::function<double(double)>;
   double dz_offset = 0, dd_offset = 0;
-  static RodGauge calibrate(const Particles& p, double L0, double D0);
-  double length(const Particles& p) const;
-  double face_diameter(const Particles& p) const;
+  static RodGauge calibrate(const Particles& p, double L0, double D0, const Reduce& min = {}, const Reduce& max = {});
+  double length(const Particles& p, const Reduce& min = {}, const Reduce& max = {}) const;
+  double face_diameter(const Particles& p, const Reduce& min = {}, const Reduce& max = {}) const;
 };
 
 }  // namespace annsph::sph

@@ -110,7 +110,7 @@ int run_cli(int argc, char** argv) {
         scene::scene_from_json(j, scene_path, std::filesystem::absolute(scene_path).parent_path().string());
     {
       const double n = sph::rod_particle_count(s.length, s.diameter, s.spacing);
-      const double need = sph::shot_memory_bytes(n) * comm.size(), have = max_memory > 0 ? max_memory : sph::machine_memory_bytes();
+      const double need = sph::shot_memory_bytes(s.length, s.diameter, s.spacing, comm.size()), have = max_memory > 0 ? max_memory : sph::machine_memory_bytes();
       if (have > 0 && need > have) {
         char b[400];
         std::snprintf(b, sizeof b,
@@ -130,7 +130,7 @@ int run_cli(int argc, char** argv) {
     const bool root = comm.rank() == 0;
     if (root)
       std::printf("sph-taylor: %zu particles, material %s, EOS %s, %s integrator, CFL %.3g, %d rank(s) x %d thread(s)\n",
-                  sim.particles().n, material::name(s.material.model), material::name(s.eos.kind), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
+                  sim.particles().total, material::name(s.material.model), material::name(s.eos.kind), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
                   omp_get_max_threads());
     if (restart) {
       shot::resume_from_checkpoint(checkpoint, sim);

@@ -35,18 +35,20 @@ const parallel::Comm& world() {
   return c;
 }
 
-// fields that differ bitwise between the two runs (after the distributed one gathered its state)
+// fields that differ bitwise between the two runs (the distributed one gathered on rank 0; every
+// rank returns rank 0's count)
 long mismatches(run::Simulation& dist, const run::Simulation& one) {
-  dist.sync_state();
-  const auto& a = dist.particles();
+  const auto& a = dist.whole(0);
   const auto& b = one.particles();
   long bad = 0;
+  if (world().rank() != 0) return world().sum(bad);
   for (std::size_t i = 0; i < a.n; ++i) {
     for (int d = 0; d < 3; ++d) bad += a.x[d][i] != b.x[d][i], bad += a.v[d][i] != b.v[d][i];
     bad += a.rho[i] != b.rho[i], bad += a.E[i] != b.E[i], bad += a.P[i] != b.P[i], bad += a.T[i] != b.T[i];
     for (int k = 0; k < 9; ++k) bad += a.S[k][i] != b.S[k][i], bad += a.w[k][i] != b.w[k][i];
   }
-  return bad;
+  bad += a.n != b.n;
+  return world().sum(bad);
 }
 }  // namespace
 
@@ -88,7 +90,7 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
 TEST(Decomposition, HandingParticlesToOtherRanksMidRunChangesNothing) {
   auto j = small_scene("dislocation", 150, "leapfrog");
   run::Simulation one(make(j)), dist(make(j), world());
-  const std::size_t n = dist.particles().n;
+  const std::size_t n = dist.particles().total;
   for (int s = 0; s < 120; ++s) {
     if (s == 30 || s == 75) {  // a lopsided split, then its mirror image
       std::vector<double> cost(world().size(), 1.0);
@@ -110,7 +112,7 @@ TEST(Decomposition, HandingParticlesToOtherRanksMidRunChangesNothing) {
 TEST(Decomposition, TheBalanceIsTheSameInEveryRun) {
   auto j = small_scene("dislocation", 150, "leapfrog");
   run::Simulation a(make(j), world()), b(make(j), world());
-  const std::size_t n = a.particles().n;
+  const std::size_t n = a.particles().total;
   std::vector<double> cost(world().size(), 1.0);
   cost[0] = 6.0;  // rank 0 gets a thin slab
   for (auto* s : {&a, &b}) s->repartition(parallel::balanced_partition(parallel::block_partition(n, world().size()), cost));
@@ -277,9 +279,10 @@ TEST(Decomposition, AFailureIsReportedAlikeOnEveryRank) {
   run::Simulation dist(make(j), world());
   for (int s = 0; s < 10; ++s) EXPECT_FALSE(dist.step().has_value());
   // corrupt two particles owned by different ranks (on more than one): the lower index is the one reported
-  const std::size_t n = dist.particles().n, low = n / 2 + 3, high = n - 5;
-  dist.particles().E[low] = std::nan("");
-  dist.particles().E[high] = std::nan("");
+  auto& p = dist.particles();
+  const std::size_t n = p.total, low = n / 2 + 3, high = n - 5;
+  for (const std::size_t g : {low, high})  // by its owner, at its local index
+    if (g >= p.global(p.first) && g < p.global(p.last)) p.E[g - p.base] = std::nan("");
   const auto f = dist.step();
   ASSERT_TRUE(f.has_value());  // the same on every rank: no collective follows
   EXPECT_EQ(f->particle, low);

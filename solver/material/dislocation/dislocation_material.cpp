@@ -16,7 +16,7 @@ void DislocationMaterial::initialise(sph::Particles& p, std::uint64_t seed) {
   for (auto& q : Q_) q.assign(p.n, 0.0);
   for (std::size_t i = 0; i < p.n; ++i) {
     double Q[9];
-    random_rotation(seed, i, Q);
+    random_rotation(seed, p.global(i), Q);  // by global id: the same orientation on any rank
     for (int k = 0; k < 9; ++k) Q_[k][i] = Q[k];
   }
 }
