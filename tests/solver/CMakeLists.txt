@@ -18,6 +18,12 @@ foreach(ranks 1 2 3 4)
             $<TARGET_FILE:test_solver_mpi>)
   set_tests_properties(solver_decomposition_${ranks}_ranks PROPERTIES TIMEOUT 600 LABELS solver RUN_SERIAL TRUE)
 endforeach()
+# and with two threads per rank: the same trajectory and energies
+add_test(NAME solver_decomposition_2_ranks_2_threads
+  COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+          ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+          $<TARGET_FILE:test_solver_mpi> --gtest_filter=Decomposition.SameTrajectory*:Decomposition.Handing*)
+set_tests_properties(solver_decomposition_2_ranks_2_threads PROPERTIES TIMEOUT 600 LABELS solver RUN_SERIAL TRUE)
 
 # ParaView opens the XDMF index of the HDF5 snapshots and reads back the solver's numbers. Needs
 # pvpython (Debian's python3-paraview, not in scripts/install-deps.sh by default: see there).

@@ -72,6 +72,10 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
       EXPECT_FALSE(f1 || f2) << "step " << s;
     }
     EXPECT_GT(dist.neighbour_builds(), 2) << "the halo must be re-planned during the run";
+    const auto& p = dist.particles();  // a rank stores its slab and its halo window, not the rod
+    EXPECT_LE(p.last - p.first + p.halo.size(), p.n);
+    if (world().size() > 1) EXPECT_LT(p.n, p.total);
+    EXPECT_EQ(world().sum(static_cast<long>(p.last - p.first)), static_cast<long>(p.total));
     EXPECT_EQ(dist.neighbour_builds(), one.neighbour_builds());
     EXPECT_EQ(dist.plastic_substeps(), one.plastic_substeps());
     EXPECT_EQ(dist.last_dt(), one.last_dt());
