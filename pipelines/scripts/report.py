@@ -157,6 +157,16 @@ def main():
             fig.savefig(os.path.join(a.out, "parity_%s.png" % name), dpi=120); plt.close(fig)
             md.append("![parity %s](parity_%s.png)\n" % (name, name))
     thermo(a, md)
+    side = os.path.join(a.run, "eos", "Cu.EOS.ANNp.json")
+    rs = json.load(open(side)).get("provenance", {}).get("restarts") if os.path.exists(side) else None
+    if rs and rs.get("each"):
+        md.append("Restarts of the training, each checked over the data's domain (chosen by %s):\n" % rs["by"])
+        md.append("| restart | held-out mean error | folds | negative cv | Grueneisen p95 | K consistency p95 | |\n|---|---|---|---|---|---|---|")
+        for e in rs["each"]:
+            md.append("| %d | %.3f%% | %d | %d | %.1f%% | %.2f%% | %s |" % (
+                e["restart"], 100 * e["heldout_mean"], e["folds"], e["negative_cv"], 100 * e["grueneisen_rel_p95"],
+                100 * e["k_consistency_rel_p95"], "chosen" if e["restart"] == rs["chosen"] else ""))
+        md.append("")
     curve = os.path.join(a.run, "eos", "Cu.EOS.ANNp.curve.csv")
     if os.path.exists(curve):
         with open(curve) as f:

@@ -23,6 +23,16 @@ if not fail:
     s = json.load(open(os.path.join(run, "eos-check/summary.json")))
     if s["validation"]["P"]["mean"] > 0.02:
         fail.append("EOS validation mean error in P above 2 %")
+    th = s.get("thermodynamics", {})
+    if not all(isinstance(th.get(k), int) and th[k] >= 0 for k in ("folds", "negative_heat_capacity")):
+        fail.append("eos-check: no fold / negative heat capacity counts in summary.json: %s" % sorted(th))
+    # the trainer checked every restart over the data's domain and chose by it (train_eos.hpp)
+    rs = json.load(open(os.path.join(run, "eos/Cu.EOS.ANNp.json")))["provenance"].get("restarts", {})
+    each = rs.get("each", [])
+    if not each or not all(e.get("folds", -1) >= 0 and e.get("negative_cv", -1) >= 0 for e in each):
+        fail.append("eos-train: restarts not checked for folds and negative cv: %s" % rs)
+    elif th.get("folds") is not None and [e for e in each if e["restart"] == rs.get("chosen")][0]["folds"] != th["folds"]:
+        fail.append("eos-train's fold count of the chosen restart differs from eos-check's of the file")
     md = open(os.path.join(run, "report/index.md")).read()
     b = json.load(open(os.path.join(run, "calibration/best.json")))
     if b["parameters"].get("A_I") not in (2.0, 3.0, 4.0) or len(b["held_out_velocities_m_s"]) < 2:
@@ -36,7 +46,7 @@ if not fail:
             fail.append("shot %s: face diameter estimators missing or out of range: %s" % (v, est))
         if not os.path.exists(os.path.join(run, "shots", "v" + v, "profile.csv")):
             fail.append("shot %s: no profile.csv" % v)
-    for h in ("## ANN EOS errors", "## Taylor shots against Table A1", "## MD isotherms", "## Calibration"):
+    for h in ("## ANN EOS errors", "## Thermodynamics of the EOS", "## Taylor shots against Table A1", "## MD isotherms", "## Calibration"):
         if h not in md:
             fail.append("report lacks section " + h)
 print("\n".join(fail) if fail else "report complete")

@@ -6,6 +6,7 @@
 #include "annsph/eos/annp_format.hpp"
 #include "run_command.hpp"
 #include "synthetic_eos.hpp"
+#include "train_eos.hpp"
 #include "test_nets.hpp"
 
 using namespace annsph;
@@ -135,4 +136,52 @@ TEST(EosTrainPhysics, TermsTheDataCannotSupportAreRefusedOrSwitchedOffAndBadWeig
   r = train(one, R"({"physics": {"k_consistency": "NaN"}})");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/physics/k_consistency"), std::string::npos) << r.output;
+}
+
+// The choice among restarts: a net with folds or negative heat capacity over the data's domain
+// loses to one without, whatever their held-out errors; equal counts fall back to the held-out error.
+TEST(EosTrainRestarts, ThermodynamicFailuresRankBeforeHeldOutError) {
+  using trainer::RestartSummary;
+  RestartSummary clean{0, 0.010, 0, 0, 0.1, 0.01}, folded{1, 0.002, 3, 0, 0.1, 0.01}, soft{2, 0.002, 0, 5, 0.1, 0.01};
+  RestartSummary better{3, 0.005, 0, 0, 0.3, 0.05}, unchecked{4, 0.001, -1, -1, 0, 0};
+  EXPECT_TRUE(trainer::restart_ranks_before(clean, folded));
+  EXPECT_FALSE(trainer::restart_ranks_before(folded, clean));
+  EXPECT_TRUE(trainer::restart_ranks_before(clean, soft));
+  EXPECT_TRUE(trainer::restart_ranks_before(folded, soft));  // 3 failures against 5
+  EXPECT_TRUE(trainer::restart_ranks_before(better, clean));  // no failures either: held-out error decides
+  EXPECT_TRUE(trainer::restart_ranks_before(unchecked, better));  // no check possible: held-out error alone
+  EXPECT_EQ(unchecked.failures(), 0);
+}
+
+// Two restarts on an analytic data set: each restart's check is recorded in the sidecar, the chosen
+// one ranks first, and the written file is the chosen net (eos-check of the file gives its counts).
+TEST(EosTrainRestarts, EachRestartIsCheckedAndTheFileIsTheChosenOne) {
+  const auto dir = temp_dir("train_restarts");
+  const std::string data = write_data(dir, {100, 300, 500, 700, 900}, 40);
+  std::ofstream(dir / "cfg.json") << R"({"architecture": [2, 8, 8, 3], "hidden_activation": "leaky_softplus", "restarts": 2,)"
+                                     R"( "max_iterations": 30, "max_seconds": 600, "patience": 100, "physics": {"warmup_iterations": 20}})";
+  const std::string out = (dir / "r.ANNp").string();
+  auto r = run(std::string(EOS_TRAIN_EXE) + " --data " + data + " --out " + out + " --config " + (dir / "cfg.json").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("<- chosen"), std::string::npos) << r.output;
+  const auto sc = nlohmann::json::parse(std::ifstream(out + ".json"));
+  const auto& rs = sc["provenance"]["restarts"];
+  ASSERT_EQ(rs["each"].size(), 2u) << rs.dump();
+  const int chosen = rs["chosen"];
+  auto summary = [&](int k) {
+    const auto& e = rs["each"][k];
+    return trainer::RestartSummary{e["restart"], e["heldout_mean"], e["folds"], e["negative_cv"], e["grueneisen_rel_p95"],
+                                   e["k_consistency_rel_p95"]};
+  };
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GE(summary(k).folds, 0);
+    EXPECT_GE(summary(k).negative_cv, 0);
+    if (k != chosen) EXPECT_FALSE(trainer::restart_ranks_before(summary(k), summary(chosen)));
+  }
+  r = run(std::string(EOS_CHECK_EXE) + " --eos " + out + " --data " + data + " --json " + out + ".check.json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto c = nlohmann::json::parse(std::ifstream(out + ".check.json"));
+  EXPECT_EQ(c["folds"].get<long>(), summary(chosen).folds);
+  EXPECT_EQ(c["negative_heat_capacity"].get<long>(), summary(chosen).negative_cv);
+  EXPECT_NEAR(c["k_consistency"]["rel_p95"].get<double>(), summary(chosen).k_p95, 1e-9);
 }

@@ -7,6 +7,7 @@
 #include "annsph/eos/net_init.hpp"
 #include "objective.hpp"
 #include "optimizers.hpp"
+#include "thermo_check.hpp"
 
 namespace annsph::trainer {
 
@@ -26,6 +27,11 @@ Eigen::MatrixXd normalised_points(const DomainPoints& d, const Normaliser& nz) {
   return X;
 }
 }  // namespace
+
+bool restart_ranks_before(const RestartSummary& a, const RestartSummary& b) {
+  if (a.failures() != b.failures()) return a.failures() < b.failures();
+  return a.heldout_mean < b.heldout_mean;
+}
 
 PhysicsSpec physics_spec(const TrainingData& data, const Normaliser& nz) {
   PhysicsSpec ps;
@@ -64,6 +70,24 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
                      std::to_string(obj.parameter_count()) + " parameters; need at least as many pairs as parameters");
 
   TrainingMonitor mon(obj, nz, train, held, val, cfg, on_row);
+  std::vector<RestartSummary> summaries;
+  Eigen::VectorXd chosen;
+  int chosen_restart = -1;
+  // A restart's best net by held-out error can still hold folds or pockets of negative heat capacity
+  // that value errors do not see; the choice among restarts ranks those counts first.
+  auto summarise = [&](int r, const Eigen::VectorXd& p, double score) {
+    RestartSummary s;
+    s.restart = r;
+    s.heldout_mean = score;
+    if (data.domain.size() >= 2) {
+      eos::AnnNet net = eos::AnnNet::zeros(cfg.architecture, cfg.hidden_activation);
+      net.set_ranges(nz.in, nz.out);
+      net.set_parameters(p);
+      const ThermoCheck c = thermo_check(eos::AnnEos(net, nz.in[0], nz.in[1]), data.domain);
+      s.folds = c.folds, s.negative_cv = c.negative_cv, s.gamma_p95 = c.gamma_rel_p95, s.k_p95 = c.k_rel_p95;
+    }
+    return s;
+  };
   for (int r = 0; r < cfg.restarts; ++r) {
     mon.start_restart(r);
     const eos::AnnNet init = eos::random_net(cfg.architecture, cfg.seed + 1000003ull * r, nz.in, nz.out, 0.1);
@@ -88,7 +112,18 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
     } else {
       run(obj, p0);
     }
+    if (mon.restart_best().size() == 0) continue;  // no eligible iteration (e.g. a non-finite first step)
+    const RestartSummary s = summarise(r, mon.restart_best(), mon.restart_best_score());
+    summaries.push_back(s);
+    const RestartSummary* c = nullptr;
+    for (const RestartSummary& q : summaries)
+      if (q.restart == chosen_restart) c = &q;
+    if (!c || restart_ranks_before(s, *c)) {
+      chosen = mon.restart_best();
+      chosen_restart = r;
+    }
   }
+  if (chosen_restart < 0) throw InputError("training produced no usable net (every restart diverged at its first step)");
   if (mon.wall_clock_stops() > 0)
     std::fprintf(stderr,
                  "eos-train: warning: %d training phase(s) stopped by the wall-clock limit (max_seconds %g s) before "
@@ -96,12 +131,12 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
                  "elsewhere; raise max_seconds or lower max_iterations for a reproducible fit\n",
                  mon.wall_clock_stops(), cfg.max_seconds, cfg.max_iterations);
   TrainResult res{eos::AnnNet::zeros(cfg.architecture, cfg.hidden_activation), nz, {}, {}, {}, data.test.size() > 0, mon.curve(),
-                  mon.elapsed_s(), train.n(), held.n(), val.n()};
+                  mon.elapsed_s(), train.n(), held.n(), val.n(), summaries, chosen_restart};
   res.net.set_ranges(nz.in, nz.out);
-  res.net.set_parameters(mon.best());
-  res.train = relative_errors(obj, mon.best(), train, nz);
-  res.heldout = relative_errors(obj, mon.best(), held, nz);
-  res.validation = relative_errors(obj, mon.best(), val, nz);
+  res.net.set_parameters(chosen);
+  res.train = relative_errors(obj, chosen, train, nz);
+  res.heldout = relative_errors(obj, chosen, held, nz);
+  res.validation = relative_errors(obj, chosen, val, nz);
   return res;
 }
 

@@ -33,6 +33,8 @@ void TrainingMonitor::start_restart(int restart) {
   restart_ = restart;
   restart_t0_ = std::chrono::steady_clock::now();
   offset_ = last_iteration_ = 0;
+  restart_best_p_.resize(0);
+  restart_best_score_ = 1e300;
   start_phase(true, cfg_.max_iterations);
 }
 
@@ -68,6 +70,10 @@ bool TrainingMonitor::record(int phase_iteration, double loss, const Eigen::Vect
   if (eligible_ && s < best_score_) {
     best_score_ = s;
     best_p_ = p;
+  }
+  if (eligible_ && s < restart_best_score_) {
+    restart_best_score_ = s;
+    restart_best_p_ = p;
   }
   const double restart_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - restart_t0_).count();
   const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_t0_).count();

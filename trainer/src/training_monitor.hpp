@@ -45,6 +45,9 @@ class TrainingMonitor {
   bool record(int iteration, double loss, const Eigen::VectorXd& p);
   const Eigen::VectorXd& best() const { return best_p_; }
   double best_score() const { return best_score_; }
+  // The best eligible net of the current restart and its score (empty before its first eligible iteration).
+  const Eigen::VectorXd& restart_best() const { return restart_best_p_; }
+  double restart_best_score() const { return restart_best_score_; }
   const std::vector<CurveRow>& curve() const { return curve_; }
   double elapsed_s() const;
   // Phases stopped by a wall-clock limit (max_seconds) rather than by iterations, patience or target:
@@ -66,7 +69,8 @@ class TrainingMonitor {
   std::chrono::steady_clock::time_point phase_t0_;
   Eigen::VectorXd last_p_;
   double restart_best_ = 1e300, best_score_ = 1e300;
-  Eigen::VectorXd best_p_;
+  Eigen::VectorXd best_p_, restart_best_p_;
+  double restart_best_score_ = 1e300;
   std::vector<CurveRow> curve_;
 };
 

@@ -57,6 +57,7 @@ TrainingData load_training_data(const std::string& path, const TrainConfig& cfg)
     td.train = to_raw(tr);
     td.heldout = to_raw(ho);
     td.heldout_by_isotherm = true;
+    td.domain = curves;
     td.test = tests.empty() ? read_raw_set(path, "/validation/dataset", false) : to_raw(tests);
     for (const auto& c : tests) td.test_T.push_back(c.T_nominal);
     td.collocation = between_isotherms(tr, cfg.collocation_fractions, cfg.collocation_per_gap);

@@ -17,6 +17,7 @@ struct TrainingData {
   RawSet train, heldout, test;  // SI
   std::vector<double> train_T, heldout_T, test_T;  // nominal temperatures [K] (empty: no isotherm groups)
   bool heldout_by_isotherm = false;  // false: random points (legacy data sets without /isotherms)
+  std::vector<IsothermCurve> domain;  // every /isotherms curve: the domain each restart is checked over
   DomainPoints collocation;          // states between neighbouring training isotherms
   DomainPoints gamma;                // Grueneisen targets
   std::string gamma_source;          // "/grueneisen" | "isotherm differences" | ""

@@ -82,6 +82,15 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     };
     const TrainResult res = train_eos(cfg, td, on_row);
+    nlohmann::json restarts = nlohmann::json::array();
+    for (const RestartSummary& r : res.restarts) {
+      std::printf("eos-train: restart %d: held-out mean %.3f%%, folds %ld, negative cv %ld, Grueneisen p95 %.1f%%, "
+                  "K consistency p95 %.2f%%%s\n",
+                  r.restart, 100 * r.heldout_mean, r.folds, r.negative_cv, 100 * r.gamma_p95, 100 * r.k_p95,
+                  r.restart == res.chosen_restart ? "  <- chosen" : "");
+      restarts.push_back({{"restart", r.restart}, {"heldout_mean", r.heldout_mean}, {"folds", r.folds},
+                          {"negative_cv", r.negative_cv}, {"grueneisen_rel_p95", r.gamma_p95}, {"k_consistency_rel_p95", r.k_p95}});
+    }
 
     eos::write_annp_file(out, res.net);
     eos::Sidecar sc;
@@ -107,6 +116,9 @@ int main(int argc, char** argv) {
     sc.provenance["hidden_activation"] = eos::hidden_activation_name(cfg.hidden_activation);
     sc.provenance["pairs"] = {{"train", res.train_pairs}, {"heldout", res.heldout_pairs}, {"validation", res.validation_pairs}};
     sc.provenance["wall_s"] = res.wall_s;
+    // fewest folds + negative-cv states over the data's domain first (-1: not checked), then held-out error
+    sc.provenance["restarts"] = {{"chosen", res.chosen_restart}, {"by", "folds + negative_cv, then heldout_mean"},
+                                 {"each", restarts}};
     sc.provenance["learning_curve"] = curve;
     sc.provenance["output_padding"] = cfg.output_padding;
     sc.provenance["physics"] = {{"k_consistency", td.physics.k_consistency}, {"stability", td.physics.stability},
