@@ -161,7 +161,8 @@ TEST(EosTrainRestarts, EachRestartIsCheckedAndTheFileIsTheChosenOne) {
   std::ofstream(dir / "cfg.json") << R"({"architecture": [2, 8, 8, 3], "hidden_activation": "leaky_softplus", "restarts": 2,)"
                                      R"( "max_iterations": 30, "max_seconds": 600, "patience": 100, "physics": {"warmup_iterations": 20}})";
   const std::string out = (dir / "r.ANNp").string();
-  auto r = run(std::string(EOS_TRAIN_EXE) + " --data " + data + " --out " + out + " --config " + (dir / "cfg.json").string());
+  auto r = run("OMP_NUM_THREADS=2 " + std::string(EOS_TRAIN_EXE) + " --data " + data + " --out " + out + " --config " +
+               (dir / "cfg.json").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("<- chosen"), std::string::npos) << r.output;
   const auto sc = nlohmann::json::parse(std::ifstream(out + ".json"));
@@ -184,4 +185,11 @@ TEST(EosTrainRestarts, EachRestartIsCheckedAndTheFileIsTheChosenOne) {
   EXPECT_EQ(c["folds"].get<long>(), summary(chosen).folds);
   EXPECT_EQ(c["negative_heat_capacity"].get<long>(), summary(chosen).negative_cv);
   EXPECT_NEAR(c["k_consistency"]["rel_p95"].get<double>(), summary(chosen).k_p95, 1e-9);
+  // the restarts run side by side on the available threads; one thread gives the same file, bit for bit
+  const std::string one = (dir / "one.ANNp").string();
+  r = run("OMP_NUM_THREADS=1 " + std::string(EOS_TRAIN_EXE) + " --data " + data + " --out " + one + " --config " +
+          (dir / "cfg.json").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto slurp = [](const std::string& p) { return std::string(std::istreambuf_iterator<char>(std::ifstream(p).rdbuf()), {}); };
+  EXPECT_EQ(slurp(one), slurp(out));
 }

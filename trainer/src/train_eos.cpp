@@ -1,6 +1,13 @@
 #include "train_eos.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <exception>
+#include <memory>
+#include <mutex>
 
 #include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
@@ -69,7 +76,6 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
     throw InputError("training set: " + std::to_string(train.n()) + " training pairs for " +
                      std::to_string(obj.parameter_count()) + " parameters; need at least as many pairs as parameters");
 
-  TrainingMonitor mon(obj, nz, train, held, val, cfg, on_row);
   std::vector<RestartSummary> summaries;
   Eigen::VectorXd chosen;
   int chosen_restart = -1;
@@ -88,30 +94,56 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
     }
     return s;
   };
+  // Restarts are independent (own seed, own monitor): they run side by side on the available threads
+  // (OMP_NUM_THREADS), and each one's iterations, stops and result are the same as when run alone.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mutex row_mutex;
+  const std::function<void(const CurveRow&)> locked_row = [&](const CurveRow& row) {
+    const std::lock_guard<std::mutex> lock(row_mutex);
+    if (on_row) on_row(row);
+  };
+  std::vector<std::unique_ptr<TrainingMonitor>> mons(cfg.restarts);
+  std::vector<std::exception_ptr> failed(cfg.restarts);
+  const bool physics = obj.physics().w_k > 0 || obj.physics().w_stability > 0 || obj.physics().w_grueneisen > 0;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(cfg.restarts, omp_get_max_threads())))
   for (int r = 0; r < cfg.restarts; ++r) {
-    mon.start_restart(r);
-    const eos::AnnNet init = eos::random_net(cfg.architecture, cfg.seed + 1000003ull * r, nz.in, nz.out, 0.1);
-    // Small output-layer weights start the sigmoids near 0.5, away from saturation, where
-    // their gradients vanish and every optimiser stalls.
-    Eigen::VectorXd p0 = init.parameters();
-    const int nout = cfg.architecture.back(), nlast = cfg.architecture[cfg.architecture.size() - 2];
-    p0.segment(p0.size() - nout - nout * nlast, nout * nlast) *= 0.1;
-    const bool physics = obj.physics().w_k > 0 || obj.physics().w_stability > 0 || obj.physics().w_grueneisen > 0;
-    auto run = [&](const Objective& o, const Eigen::VectorXd& p) {
-      if (cfg.optimizer == "lm") levenberg_marquardt(o, train, p, cfg, mon);
-      else if (cfg.optimizer == "lbfgs") lbfgs(o, train, p, cfg, mon);
-      else adam(o, train, p, cfg, cfg.seed + 7 * r, mon);
-    };
-    if (physics && cfg.physics_warmup_iterations > 0) {
-      // Values first: from a random net the derivative terms alone pull it into a flat, useless
-      // minimum (T constant in E satisfies little but stalls the fit); then everything.
-      mon.start_phase(false, cfg.physics_warmup_iterations, 0.3 * cfg.max_seconds);  // leave the physics most of the time
-      run(values_only, p0);
-      mon.start_phase(true, cfg.max_iterations);
-      run(obj, mon.last());
-    } else {
-      run(obj, p0);
+    try {
+      mons[r] = std::make_unique<TrainingMonitor>(obj, nz, train, held, val, cfg, locked_row, t0);
+      TrainingMonitor& mon = *mons[r];
+      mon.start_restart(r);
+      const eos::AnnNet init = eos::random_net(cfg.architecture, cfg.seed + 1000003ull * r, nz.in, nz.out, 0.1);
+      // Small output-layer weights start the sigmoids near 0.5, away from saturation, where
+      // their gradients vanish and every optimiser stalls.
+      Eigen::VectorXd p0 = init.parameters();
+      const int nout = cfg.architecture.back(), nlast = cfg.architecture[cfg.architecture.size() - 2];
+      p0.segment(p0.size() - nout - nout * nlast, nout * nlast) *= 0.1;
+      auto run = [&](const Objective& o, const Eigen::VectorXd& p) {
+        if (cfg.optimizer == "lm") levenberg_marquardt(o, train, p, cfg, mon);
+        else if (cfg.optimizer == "lbfgs") lbfgs(o, train, p, cfg, mon);
+        else adam(o, train, p, cfg, cfg.seed + 7 * r, mon);
+      };
+      if (physics && cfg.physics_warmup_iterations > 0) {
+        // Values first: from a random net the derivative terms alone pull it into a flat, useless
+        // minimum (T constant in E satisfies little but stalls the fit); then everything.
+        mon.start_phase(false, cfg.physics_warmup_iterations, 0.3 * cfg.max_seconds);  // leave the physics most of the time
+        run(values_only, p0);
+        mon.start_phase(true, cfg.max_iterations);
+        run(obj, mon.last());
+      } else {
+        run(obj, p0);
+      }
+    } catch (...) {
+      failed[r] = std::current_exception();
     }
+  }
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  std::vector<CurveRow> curve;
+  int wall_clock_stops = 0;
+  for (int r = 0; r < cfg.restarts; ++r) {
+    const TrainingMonitor& mon = *mons[r];
+    curve.insert(curve.end(), mon.curve().begin(), mon.curve().end());
+    wall_clock_stops += mon.wall_clock_stops();
     if (mon.restart_best().size() == 0) continue;  // no eligible iteration (e.g. a non-finite first step)
     const RestartSummary s = summarise(r, mon.restart_best(), mon.restart_best_score());
     summaries.push_back(s);
@@ -124,14 +156,15 @@ TrainResult train_eos(const TrainConfig& cfg, const TrainingData& data,
     }
   }
   if (chosen_restart < 0) throw InputError("training produced no usable net (every restart diverged at its first step)");
-  if (mon.wall_clock_stops() > 0)
+  if (wall_clock_stops > 0)
     std::fprintf(stderr,
                  "eos-train: warning: %d training phase(s) stopped by the wall-clock limit (max_seconds %g s) before "
                  "max_iterations %d: this fit depends on the machine's speed and load and will not be reproduced "
                  "elsewhere; raise max_seconds or lower max_iterations for a reproducible fit\n",
-                 mon.wall_clock_stops(), cfg.max_seconds, cfg.max_iterations);
-  TrainResult res{eos::AnnNet::zeros(cfg.architecture, cfg.hidden_activation), nz, {}, {}, {}, data.test.size() > 0, mon.curve(),
-                  mon.elapsed_s(), train.n(), held.n(), val.n(), summaries, chosen_restart};
+                 wall_clock_stops, cfg.max_seconds, cfg.max_iterations);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  TrainResult res{eos::AnnNet::zeros(cfg.architecture, cfg.hidden_activation), nz, {}, {}, {}, data.test.size() > 0, curve,
+                  wall_s, train.n(), held.n(), val.n(), summaries, chosen_restart};
   res.net.set_ranges(nz.in, nz.out);
   res.net.set_parameters(chosen);
   res.train = relative_errors(obj, chosen, train, nz);

@@ -21,9 +21,10 @@ Errors relative_errors(const Objective& obj, const Eigen::VectorXd& p, const Bat
 
 TrainingMonitor::TrainingMonitor(const Objective& obj, const Normaliser& nz, const Batch& train, const Batch& heldout,
                                  const Batch& validation, const TrainConfig& cfg,
-                                 std::function<void(const CurveRow&)> on_row)
+                                 std::function<void(const CurveRow&)> on_row,
+                                 std::chrono::steady_clock::time_point t0)
     : obj_(obj), nz_(nz), train_(train), heldout_(heldout), validation_(validation), cfg_(cfg),
-      on_row_(std::move(on_row)), t0_(std::chrono::steady_clock::now()) {}
+      on_row_(std::move(on_row)), t0_(t0) {}
 
 double TrainingMonitor::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();

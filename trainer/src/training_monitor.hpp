@@ -35,7 +35,8 @@ struct CurveRow {
 class TrainingMonitor {
  public:
   TrainingMonitor(const Objective& obj, const Normaliser& nz, const Batch& train, const Batch& heldout,
-                  const Batch& validation, const TrainConfig& cfg, std::function<void(const CurveRow&)> on_row);
+                  const Batch& validation, const TrainConfig& cfg, std::function<void(const CurveRow&)> on_row,
+                  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now());  // wall_s from t0
   void start_restart(int restart);
   // A phase of a restart: its own iteration budget (counted on in the curve) and patience; only
   // nets of an eligible phase can become the best (a values-only warm-up is not eligible).

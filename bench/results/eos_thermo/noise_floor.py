@@ -105,6 +105,21 @@ def main():
               f'{100*er.mean():.3f} / {100*er.max():.2f} | {100*es.mean():.3f} / {100*es.max():.2f} |')
     er, es = np.concatenate(er_all), np.concatenate(es_all)
     print(f'| both | | | | | {100*er.mean():.3f} / {100*er.max():.2f} | {100*es.mean():.3f} / {100*es.max():.2f} |\n')
+    Kd = f['dataset/K'][:]; Kr = Kd.max() - Kd.min()
+    print('K (data range %.0f GPa): the target K scatters too (its own noise_K_Pa), so a smoothed target beside smoothed inputs\n' % (Kr / 1e9))
+    print('| isotherm | sigma_K GPa (% of range) | K error at raw inputs and targets mean / max % | smoothed inputs and targets mean / max % |')
+    print('|---|---|---|---|')
+    ka, kb = [], []
+    for g in sorted(f['validation/isotherms'], key=lambda s: float(s[1:-1])):
+        d = f['validation/isotherms/' + g]
+        rho, E, K = d['rho'][:], d['E'][:], d['K'][:]
+        o = np.argsort(rho); rho, E, K = rho[o], E[o], K[o]
+        Es, Ks = smooth(rho, E, exclude=False), smooth(rho, K, exclude=False)
+        a = np.abs(evaluate(net, rho, E)[2] - K) / Kr; b = np.abs(evaluate(net, rho, Es)[2] - Ks) / Kr
+        ka.append(a); kb.append(b); sK = float(d.attrs['noise_K_Pa'])
+        print(f'| {g} | {sK/1e9:.3f} ({100*sK/Kr:.3f}) | {100*a.mean():.3f} / {100*a.max():.2f} | {100*b.mean():.3f} / {100*b.max():.2f} |')
+    a, b = np.concatenate(ka), np.concatenate(kb)
+    print(f'| both | | {100*a.mean():.3f} / {100*a.max():.2f} | {100*b.mean():.3f} / {100*b.max():.2f} |\n')
     print('## 2. Longer blocks: k consecutive 50-step blocks merged (compression branches)\n')
     print('| isotherm | blocks | sigma_E kJ/kg, k = 1 / 2 / 4 / 8 | sigma_P MPa, k = 1 / 2 / 4 / 8 |')
     print('|---|---|---|---|')
