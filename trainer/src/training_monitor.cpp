@@ -21,9 +21,10 @@ Errors relative_errors(const Objective& obj, const Eigen::VectorXd& p, const Bat
 
 TrainingMonitor::TrainingMonitor(const Objective& obj, const Normaliser& nz, const Batch& train, const Batch& heldout,
                                  const Batch& validation, const TrainConfig& cfg,
-                                 std::function<void(const CurveRow&)> on_row)
+                                 std::function<void(const CurveRow&)> on_row,
+                                 std::chrono::steady_clock::time_point t0)
     : obj_(obj), nz_(nz), train_(train), heldout_(heldout), validation_(validation), cfg_(cfg),
-      on_row_(std::move(on_row)), t0_(std::chrono::steady_clock::now()) {}
+      on_row_(std::move(on_row)), t0_(t0) {}
 
 double TrainingMonitor::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
@@ -33,6 +34,8 @@ void TrainingMonitor::start_restart(int restart) {
   restart_ = restart;
   restart_t0_ = std::chrono::steady_clock::now();
   offset_ = last_iteration_ = 0;
+  restart_best_p_.resize(0);
+  restart_best_score_ = 1e300;
   start_phase(true, cfg_.max_iterations);
 }
 
@@ -68,6 +71,10 @@ bool TrainingMonitor::record(int phase_iteration, double loss, const Eigen::Vect
   if (eligible_ && s < best_score_) {
     best_score_ = s;
     best_p_ = p;
+  }
+  if (eligible_ && s < restart_best_score_) {
+    restart_best_score_ = s;
+    restart_best_p_ = p;
   }
   const double restart_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - restart_t0_).count();
   const double phase_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_t0_).count();

@@ -35,7 +35,8 @@ struct CurveRow {
 class TrainingMonitor {
  public:
   TrainingMonitor(const Objective& obj, const Normaliser& nz, const Batch& train, const Batch& heldout,
-                  const Batch& validation, const TrainConfig& cfg, std::function<void(const CurveRow&)> on_row);
+                  const Batch& validation, const TrainConfig& cfg, std::function<void(const CurveRow&)> on_row,
+                  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now());  // wall_s from t0
   void start_restart(int restart);
   // A phase of a restart: its own iteration budget (counted on in the curve) and patience; only
   // nets of an eligible phase can become the best (a values-only warm-up is not eligible).
@@ -45,6 +46,9 @@ class TrainingMonitor {
   bool record(int iteration, double loss, const Eigen::VectorXd& p);
   const Eigen::VectorXd& best() const { return best_p_; }
   double best_score() const { return best_score_; }
+  // The best eligible net of the current restart and its score (empty before its first eligible iteration).
+  const Eigen::VectorXd& restart_best() const { return restart_best_p_; }
+  double restart_best_score() const { return restart_best_score_; }
   const std::vector<CurveRow>& curve() const { return curve_; }
   double elapsed_s() const;
   // Phases stopped by a wall-clock limit (max_seconds) rather than by iterations, patience or target:
@@ -66,7 +70,8 @@ class TrainingMonitor {
   std::chrono::steady_clock::time_point phase_t0_;
   Eigen::VectorXd last_p_;
   double restart_best_ = 1e300, best_score_ = 1e300;
-  Eigen::VectorXd best_p_;
+  Eigen::VectorXd best_p_, restart_best_p_;
+  double restart_best_score_ = 1e300;
   std::vector<CurveRow> curve_;
 };
 
