@@ -14,11 +14,11 @@ add_dependencies(annsph_common annsph_git_commit)
 # trainer and eos-query, and against the Open MPI HDF5 for the solver, whose ranks write one file
 # together. The two libraries export the same symbols, so one executable links exactly one
 # flavour (CMake refuses a target that would get both); the EOS library links neither.
-add_library(annsph_hdf5 STATIC src/hdf5_io.cpp)
+add_library(annsph_hdf5 STATIC src/hdf5_io.cpp src/hdf5_checks.cpp)
 target_include_directories(annsph_hdf5 SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(annsph_hdf5 PUBLIC annsph_common ${HDF5_C_LIBRARIES})
 
-add_library(annsph_hdf5_mpi STATIC src/hdf5_io.cpp)
+add_library(annsph_hdf5_mpi STATIC src/hdf5_io.cpp src/hdf5_checks.cpp)
 target_link_libraries(annsph_hdf5_mpi PUBLIC annsph_common PkgConfig::HDF5_OPENMPI MPI::MPI_C)
 
 set_target_properties(annsph_hdf5 PROPERTIES INTERFACE_ANNSPH_HDF5_FLAVOUR serial)

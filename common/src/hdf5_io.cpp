@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "annsph/common/error.hpp"
+#include "hdf5_checks.hpp"
 
 namespace annsph::h5 {
 namespace {
@@ -128,27 +129,40 @@ void write_1d(File& f, hid_t file, const std::string& dset, hid_t type, const vo
 }  // namespace
 
 void File::write(const std::string& dset, const std::vector<double>& v, const std::string& units) {
+  checked_.erase(dset);
   ensure_group(dset.substr(0, dset.rfind('/')));
   write_1d(*this, id(), dset, H5T_NATIVE_DOUBLE, v.data(), v.size());
   set_attr(dset, "units", units);
 }
 
 void File::write_u8(const std::string& dset, const std::vector<std::uint8_t>& v, const std::string& units) {
+  checked_.erase(dset);
   ensure_group(dset.substr(0, dset.rfind('/')));
   write_1d(*this, id(), dset, H5T_NATIVE_UINT8, v.data(), v.size());
   set_attr(dset, "units", units);
 }
 
-long File::length(const std::string& dset) const {
+Handle File::open_checked(const std::string& dset, int rank, std::vector<hsize_t>& dims) const {
   if (!exists(dset)) fail(dset, "dataset missing");
   Handle d(H5Dopen2(id(), dset.c_str(), H5P_DEFAULT), H5Dclose);
   if (!d) fail(dset, "not a dataset");
-  Handle space(H5Dget_space(d.id()), H5Sclose);
-  if (H5Sget_simple_extent_ndims(space.id()) != 1) fail(dset, "expected a 1-D dataset");
-  hsize_t dims[1];
-  H5Sget_simple_extent_dims(space.id(), dims, nullptr);
-  return static_cast<long>(dims[0]);
+  const auto known = checked_.find(dset);
+  if (known != checked_.end() && known->second.size() == static_cast<size_t>(rank)) {
+    dims = known->second;
+  } else {
+    dims = detail::checked_shape(id(), d.id(), path_, dset, rank);
+    checked_[dset] = dims;
+  }
+  return d;
 }
+
+std::vector<hsize_t> File::shape(const std::string& dset, int rank) const {
+  std::vector<hsize_t> dims;
+  open_checked(dset, rank, dims);
+  return dims;
+}
+
+long File::length(const std::string& dset) const { return static_cast<long>(shape(dset, 1)[0]); }
 
 std::vector<double> File::read(const std::string& dset) const {
   std::vector<double> v(static_cast<size_t>(length(dset)));
@@ -158,11 +172,11 @@ std::vector<double> File::read(const std::string& dset) const {
 
 void File::read_slab(const std::string& dset, long offset, long count, double* out) const {
   if (count == 0) return;
-  Handle d(H5Dopen2(id(), dset.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d) fail(dset, "dataset missing");
-  Handle type(H5Dget_type(d.id()), H5Tclose);
-  const H5T_class_t cls = H5Tget_class(type.id());
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(dset, "expected a numeric dataset");
+  std::vector<hsize_t> dims;
+  const Handle d = open_checked(dset, 1, dims);
+  const long n = static_cast<long>(dims[0]);
+  if (offset < 0 || count < 0 || offset > n || count > n - offset)
+    fail(dset, "slab " + std::to_string(offset) + "+" + std::to_string(count) + " beyond its length " + std::to_string(n));
   Handle space(H5Dget_space(d.id()), H5Sclose);
   hsize_t off[1] = {static_cast<hsize_t>(offset)}, cnt[1] = {static_cast<hsize_t>(count)};
   H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, off, nullptr, cnt, nullptr);
@@ -172,6 +186,7 @@ void File::read_slab(const std::string& dset, long offset, long count, double* o
 }
 
 void File::create_extendible(const std::string& dset, const std::string& units, bool u8) {
+  checked_.erase(dset);
   ensure_group(dset.substr(0, dset.rfind('/')));
   hsize_t dims[1] = {0}, maxd[1] = {H5S_UNLIMITED}, chunk[1] = {65536};
   Handle space(H5Screate_simple(1, dims, maxd), H5Sclose);
@@ -204,9 +219,11 @@ void append_1d(const File& f, hid_t file, const std::string& dset, hid_t type, c
 }  // namespace
 
 void File::append(const std::string& dset, const double* v, long count) {
+  checked_.erase(dset);
   append_1d(*this, id(), dset, H5T_NATIVE_DOUBLE, v, count);
 }
 void File::append_u8(const std::string& dset, const std::uint8_t* v, long count) {
+  checked_.erase(dset);
   append_1d(*this, id(), dset, H5T_NATIVE_UINT8, v, count);
 }
 
@@ -243,6 +260,8 @@ bool File::has_attr(const std::string& obj, const std::string& name) const {
 std::string File::attr_string(const std::string& obj, const std::string& name) const {
   if (!has_attr(obj, name)) fail(obj, "attribute '" + name + "' missing");
   Handle a(H5Aopen_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a) fail(obj, "attribute '" + name + "' cannot be opened");
+  detail::check_single_element(a.id(), path_, obj, name);  // H5Aread fills one element per point
   Handle type(H5Aget_type(a.id()), H5Tclose);
   if (H5Tget_class(type.id()) != H5T_STRING) fail(obj, "attribute '" + name + "' is not a string");
   if (H5Tis_variable_str(type.id()) > 0) {
@@ -256,6 +275,9 @@ std::string File::attr_string(const std::string& obj, const std::string& name) c
     H5free_memory(s);
     return out;
   }
+  // an attribute lives in its object header (at most 64 KiB) or dense storage: a longer one is hostile
+  constexpr size_t kMaxAttr = 1 << 20;
+  if (H5Tget_size(type.id()) > kMaxAttr) fail(obj, "attribute '" + name + "' is longer than 1 MiB");
   std::string s(H5Tget_size(type.id()), '\0');
   if (H5Aread(a.id(), type.id(), s.data()) < 0) fail(obj, "attribute '" + name + "' cannot be read as a string");
   while (!s.empty() && s.back() == '\0') s.pop_back();
@@ -265,6 +287,8 @@ std::string File::attr_string(const std::string& obj, const std::string& name) c
 double File::attr_double(const std::string& obj, const std::string& name) const {
   if (!has_attr(obj, name)) fail(obj, "attribute '" + name + "' missing");
   Handle a(H5Aopen_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a) fail(obj, "attribute '" + name + "' cannot be opened");
+  detail::check_single_element(a.id(), path_, obj, name);
   double v = 0;
   if (H5Aread(a.id(), H5T_NATIVE_DOUBLE, &v) < 0) fail(obj, "attribute '" + name + "' is not a number");
   return v;

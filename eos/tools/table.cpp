@@ -66,11 +66,9 @@ void write_2d(h5::File& f, const std::string& name, hid_t type, const void* data
 template <class T>
 std::vector<T> read_2d(const h5::File& f, const std::string& name, hid_t type, size_t n0, size_t n1) {
   if (!f.exists(name)) throw InputError(f.path() + ": " + name + ": dataset missing (not an eos-query table?)");
+  const auto dims = f.shape(name, 2);
   h5::Handle d(H5Dopen2(f.id(), name.c_str(), H5P_DEFAULT), H5Dclose);
-  h5::Handle space(H5Dget_space(d.id()), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  if (H5Sget_simple_extent_ndims(space.id()) != 2 || H5Sget_simple_extent_dims(space.id(), dims, nullptr) != 2 ||
-      dims[0] != n0 || dims[1] != n1)
+  if (dims[0] != n0 || dims[1] != n1)
     throw InputError(f.path() + ": " + name + ": expected a " + std::to_string(n0) + " x " + std::to_string(n1) +
                      " dataset");
   std::vector<T> v(n0 * n1);

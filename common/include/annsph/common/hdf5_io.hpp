@@ -7,6 +7,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ class File {
   void write_u8(const std::string& dset, const std::vector<std::uint8_t>& v, const std::string& units);
   std::vector<double> read(const std::string& dset) const;
   long length(const std::string& dset) const;                 // 1-D datasets only
+  // The dimensions of a numeric dataset of `rank` dimensions, after checking that its stored
+  // bytes match them (a hostile file's metadata would otherwise make HDF5 read out of bounds):
+  // call it before any H5Dread of a dataset from a file we did not just write.
+  std::vector<hsize_t> shape(const std::string& dset, int rank) const;
   void read_slab(const std::string& dset, long offset, long count, double* out) const;
 
   // Extendible 1-D dataset for streaming writes.
@@ -68,8 +73,12 @@ class File {
  private:
   File(Handle h, std::string path) : h_(std::move(h)), path_(std::move(path)) {}
   [[noreturn]] void fail(const std::string& obj, const std::string& what) const;
+  // Opens a numeric dataset of `rank` dimensions whose metadata passed the checks of
+  // src/hdf5_checks.hpp (once per dataset until this File writes to it) and sets its dimensions.
+  Handle open_checked(const std::string& dset, int rank, std::vector<hsize_t>& dims) const;
   Handle h_;
   std::string path_;
+  mutable std::map<std::string, std::vector<hsize_t>> checked_;
 };
 
 }  // namespace annsph::h5
