@@ -192,20 +192,22 @@ TEST(OutputFile, ReadingADeviceIsRefusedNotEndless) {
   EXPECT_THROW(read_text_file(dir), InputError);
 }
 
-TEST(OutputFile, SigtermRemovesTheTemporaryFile) {
-  const auto dir = annsph::test::temp_dir("outsig");
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    write_text_atomically(dir / "out.txt", [](std::ostream& o) {
-      o << "half";
-      o.flush();
-      ::raise(SIGTERM);
-    });
-    ::_exit(0);
+TEST(OutputFile, SigtermAndSigintRemoveTheTemporaryFile) {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const auto dir = annsph::test::temp_dir("outsig" + std::to_string(sig));
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      write_text_atomically(dir / "out.txt", [sig](std::ostream& o) {
+        o << "half";
+        o.flush();
+        ::raise(sig);
+      });
+      ::_exit(0);
+    }
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    EXPECT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == sig) << sig << ": " << st;
+    EXPECT_EQ(temp_files_in(dir), 0) << sig;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.txt")) << sig;
   }
-  int st = 0;
-  ::waitpid(pid, &st, 0);
-  EXPECT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGTERM) << st;
-  EXPECT_EQ(temp_files_in(dir), 0);
-  EXPECT_FALSE(std::filesystem::exists(dir / "out.txt"));
 }
