@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "annsph/common/error.hpp"
 #include "isotherm_run.hpp"
@@ -113,4 +114,24 @@ TEST(MdHostileInput, NumberBeyondADoubleAndDuplicateKeysNameTheFile) {
   r = run(md_cli("--config " + (dir / "dup.json").string() + " --out " + (dir / "b.h5").string()));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("dup.json: /lattice/repeat: key given twice"), std::string::npos) << r.output;
+}
+
+TEST(MdHostileInput, PlantedReferenceLogSymlinkIsNotWrittenThrough) {
+  // LAMMPS fopen()s its log itself: a symlink planted at OUT.parts/reference.log must be refused
+  // before LAMMPS starts, and its target kept.
+  const auto dir = temp_dir("mdlogsymlink");
+  std::ofstream(dir / "trunc.eam.alloy") << "c\nc\nc\n1 Cu\n10 0.1 10 0.1 5.0\n29 63.5 3.6 fcc\n1 2 3\n";
+  auto j = tiny();
+  j["potential"]["file"] = "trunc.eam.alloy";
+  std::ofstream(dir / "t.json") << j.dump();
+  std::ofstream(dir / "victim") << "precious\n";
+  fs::create_directories(dir / "t.h5.parts");
+  fs::create_symlink(dir / "victim", dir / "t.h5.parts" / "reference.log");
+  const auto r = run("cd " + dir.string() + " && " + md_cli("--config t.json --out t.h5"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("reference.log"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Incorrect format in eam/alloy potential file"), std::string::npos)
+      << "LAMMPS must not have started: " << r.output;
+  std::ifstream in(dir / "victim");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious\n");
 }
