@@ -17,6 +17,17 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(ANNSPH_NATIVE "Compile for this CPU (-march=native); binaries then do not run on older CPUs" OFF)
+# A build without ANNSPH_NATIVE compiles the hot kernels once per x86-64 level and runs the best
+# one the CPU has (cmake/annsph_isa.cmake); ANNSPH_ISA=baseline|v2|v3|v4 forces a level.
+set(_annsph_isa_default OFF)
+if(NOT ANNSPH_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_SYSTEM_NAME STREQUAL "Linux"
+   AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 11)
+  set(_annsph_isa_default ON)
+endif()
+option(ANNSPH_ISA_DISPATCH "Compile the hot kernels for x86-64-v2/v3/v4 too and pick one at start-up" ${_annsph_isa_default})
+if(ANNSPH_NATIVE)
+  set(ANNSPH_ISA_DISPATCH OFF)  # a native build has one level, this CPU's
+endif()
 option(ANNSPH_WERROR "Treat warnings as errors" OFF)
 option(ANNSPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANNSPH_BUILD_BENCH "Build the benchmark executables" ON)
@@ -38,6 +49,8 @@ if(ANNSPH_NATIVE)
   # GCC 12 warns inside its own AVX-512 intrinsics headers when Eigen uses them (false positive).
   target_compile_options(annsph_flags INTERFACE -march=native -Wno-maybe-uninitialized)
 endif()
+
+include(cmake/annsph_isa.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

@@ -4,11 +4,14 @@
 find_package(OpenSSL REQUIRED)
 
 add_library(annsph_common STATIC
-  src/error.cpp src/atomic_file.cpp src/temp_cleanup.cpp src/json_reader.cpp src/provenance.cpp)
+  src/error.cpp src/isa.cpp src/atomic_file.cpp src/temp_cleanup.cpp src/json_reader.cpp src/provenance.cpp)
 target_include_directories(annsph_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(annsph_common PUBLIC annsph_flags nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 target_include_directories(annsph_common PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(annsph_common annsph_git_commit)
+if(ANNSPH_ISA_DISPATCH)
+  target_compile_definitions(annsph_common PRIVATE ANNSPH_ISA_DISPATCH)
+endif()
 
 # The HDF5 layer (annsph/common/hdf5_io.hpp), built twice: against the serial HDF5 for md, the
 # trainer and eos-query, and against the Open MPI HDF5 for the solver, whose ranks write one file

@@ -1,9 +1,13 @@
 # annsph_eos: the ANN EOS value type and its file format, and an analytic (linear) EOS beside it.
 add_library(annsph_eos STATIC
-  src/ann_net.cpp src/ann_net_gradient.cpp src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/ann_eos.cpp
-  src/inverse.cpp src/linear_eos.cpp src/hugoniot.cpp)
+  src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/inverse.cpp src/linear_eos.cpp src/hugoniot.cpp)
 target_include_directories(annsph_eos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(annsph_eos PUBLIC annsph_common Eigen3::Eigen)
+# The hot kernels (the net's forward passes, the batched EOS), once per ISA level; position
+# independent, as the rest of the library (capi/CMakeLists.txt: libannsph_eos.so).
+annsph_isa_kernels(annsph_eos PIC SOURCES src/ann_net.cpp src/ann_net_gradient.cpp src/ann_eos.cpp
+                   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
+                   LINK annsph_common Eigen3::Eigen)
 
 add_executable(eos-query tools/eos_query.cpp tools/batch_csv.cpp tools/batch_hdf5.cpp tools/table.cpp)
 target_link_libraries(eos-query PRIVATE annsph_eos annsph_hdf5 CLI11::CLI11)

@@ -21,6 +21,15 @@ foreach(stage md trainer solver pipelines consumers)
   endif()
 endforeach()
 
+# The kernels compiled per ISA level (cmake/annsph_isa.cmake): the same results at every level
+# this CPU supports, in-process and through ANNSPH_ISA in sph-taylor and eos-query.
+add_executable(test_isa isa/test_isa_levels.cpp)
+target_link_libraries(test_isa PRIVATE annsph_solver annsph_test_support GTest::gtest_main)
+target_compile_definitions(test_isa PRIVATE SPH_TAYLOR_EXE="$<TARGET_FILE:sph-taylor>" EOS_QUERY_EXE="$<TARGET_FILE:eos-query>"
+                                            ANNSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_isa sph-taylor eos-query)
+gtest_discover_tests(test_isa DISCOVERY_TIMEOUT 60 PROPERTIES LABELS isa)
+
 # The C interface, linked as users link it (the shared library), against the C++ it wraps.
 add_executable(test_capi capi/test_capi.cpp)
 target_link_libraries(test_capi PRIVATE annsph_eos_shared annsph_eos annsph_test_support GTest::gtest_main)

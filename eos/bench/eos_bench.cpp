@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "annsph/common/error.hpp"
+#include "annsph/common/isa.hpp"
 #include "annsph/common/provenance.hpp"
 #include "annsph/eos/ann_eos.hpp"
 #include "annsph/eos/net_init.hpp"
@@ -24,6 +26,12 @@ int main(int argc, char** argv) {
     else if (a == "--n" && i + 1 < argc) n = std::stol(argv[++i]);
     else if (a == "--eos" && i + 1 < argc) eos_path = argv[++i];
     else { std::fprintf(stderr, "usage: eos-bench [--n N] [--eos FILE] [--record FILE]\n"); return 2; }
+  }
+  try {
+    (void)annsph::isa::active();
+  } catch (const annsph::InputError& e) {
+    std::fprintf(stderr, "eos-bench: error: %s\n", e.what());
+    return 2;
   }
   const AnnEos eos = eos_path.empty()
                          ? AnnEos(random_net({2, 16, 16, 16, 16, 3}, 42, {{7000, 10000}, {-1e5, 1e6}},
@@ -67,22 +75,17 @@ int main(int argc, char** argv) {
   (void)sink;
   char table[1024];
   std::snprintf(table, sizeof table,
-                "eos-bench: %s, %ld states, 1 thread, best of 3 (evaluations/s)\n"
+                "eos-bench: %s, %ld states, 1 thread, best of 3 (evaluations/s), kernels %s\n"
                 "  scalar              %8.2f M/s\n"
                 "  scalar + derivs     %8.2f M/s\n"
                 "  batched             %8.2f M/s\n"
                 "  batched + derivs    %8.2f M/s\n",
-                eos_path.empty() ? "random 2-16-16-16-16-3 net" : eos_path.c_str(), n, scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6);
+                eos_path.empty() ? "random 2-16-16-16-16-3 net" : eos_path.c_str(), n, annsph::isa::describe().c_str(), scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6);
   std::fputs(table, stdout);
   if (!record.empty()) {
     std::ofstream out(record, std::ios::app);
     out << "## " << annsph::utc_timestamp() << " commit " << annsph::git_commit() << "\n"
         << "machine: " << annsph::host_description() << "\n"
-#ifdef __AVX2__
-        << "build: -O3 -march=native (AVX2)\n"
-#else
-        << "build: -O3 (portable x86-64, SSE2)\n"
-#endif
         << table << "\n";
   }
   return 0;

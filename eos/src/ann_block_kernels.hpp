@@ -11,9 +11,10 @@
 
 namespace annsph::eos::detail {
 
-// A portable build still runs the kernels with AVX2/FMA where the CPU has them: GCC compiles
-// a clone per target and picks one at load time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+// A portable build without ISA dispatch (cmake/annsph_isa.cmake, which defines ANNSPH_ISA_LEVEL)
+// still runs the kernels with AVX2/FMA where the CPU has them: GCC compiles a clone per target
+// and picks one at load time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && !defined(ANNSPH_ISA_LEVEL)
 #define ANNSPH_MULTIVERSION __attribute__((target_clones("default", "arch=x86-64-v3")))
 #else
 #define ANNSPH_MULTIVERSION

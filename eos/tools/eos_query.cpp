@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "annsph/common/atomic_file.hpp"
+#include "annsph/common/isa.hpp"
 #include "annsph/eos/ann_eos.hpp"
 #include "annsph/eos/sidecar.hpp"
 #include "annsph/eos/inverse.hpp"
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    (void)isa::active();  // a refused ANNSPH_ISA stops before any output
     for (const auto& [name, v] : {std::pair{"--rho", rho}, {"--E", E}, {"--P", P}, {"--T", T}})
       if (v && !std::isfinite(*v)) throw InputError(std::string(name) + ": expected a finite number, got " + std::to_string(*v));
     AnnEos eos = AnnEos::load(eos_path, parse_range_policy(policy_name));

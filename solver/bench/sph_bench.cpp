@@ -12,6 +12,7 @@
 #include <fstream>
 #include <string>
 
+#include "annsph/common/isa.hpp"
 #include "annsph/common/json_reader.hpp"
 #include "annsph/common/provenance.hpp"
 #include "../run/simulation.hpp"
@@ -69,6 +70,12 @@ int main(int argc, char** argv) {
     if (root) std::fprintf(stderr, "sph-bench: --scene is required\n");
     return 2;
   }
+  try {
+    (void)isa::active();
+  } catch (const InputError& e) {
+    if (root) std::fprintf(stderr, "sph-bench: error: %s\n", e.what());
+    return 2;
+  }
   const auto sc = scene::load_scene(scene_path);
   const int maxt = omp_get_max_threads();
   std::string table;
@@ -77,7 +84,7 @@ int main(int argc, char** argv) {
     std::snprintf(h, sizeof h, "sph-bench: %s, %zu particles, %s, %s, %d steps after %d warm-up steps\n",
                   std::filesystem::path(scene_path).filename().c_str(), n, material::name(sc.material.model), std::string(run::name(sc.integrator)).c_str(),
                   steps, warmup);
-    return std::string(h);
+    return std::string(h) + "  kernels: " + isa::describe() + "\n";
   };
   if (comm.serial()) {
     double t1 = 0;

@@ -14,6 +14,7 @@
 
 #include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
+#include "annsph/common/isa.hpp"
 #include "annsph/common/json_reader.hpp"
 #include "../shot/restart.hpp"
 #include "../shot/shot_runner.hpp"
@@ -99,6 +100,7 @@ int run_cli(int argc, char** argv) {
   }
   bool running = false;  // from here an error may be one rank's alone: it must stop them all
   try {
+    (void)isa::active();  // a refused ANNSPH_ISA stops the run before any output
     auto j = JsonReader::parse_file(scene_path);
     if (!eos_file.empty()) {
       // an ANN EOS replaces the scene's, keeping its out-of-range policy
@@ -132,6 +134,7 @@ int run_cli(int argc, char** argv) {
       std::printf("sph-taylor: %zu particles, material %s, EOS %s, %s integrator, CFL %.3g, %d rank(s) x %d thread(s)\n",
                   sim.particles().n, material::name(s.material.model), material::name(s.eos.kind), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
                   omp_get_max_threads());
+    if (root) std::printf("sph-taylor: kernels for %s\n", isa::describe().c_str());
     if (restart) {
       shot::resume_from_checkpoint(checkpoint, sim);
       if (root) std::printf("sph-taylor: resumed at t = %.3f us, step %ld\n", sim.time() * 1e6, sim.steps());

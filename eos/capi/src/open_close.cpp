@@ -1,4 +1,5 @@
 // Opening and closing EOS handles, and what a handle can tell about itself.
+#include "annsph/common/isa.hpp"
 #include "annsph/eos.h"
 #include "checks.hpp"
 #include "handles.hpp"
@@ -10,6 +11,7 @@ extern "C" int annsph_eos_open(const char* path, int policy, annsph_eos_t* handl
   return guarded(ANNSPH_EOS_ERR_FILE, [&] {
     if (!handle) return fail(ANNSPH_EOS_ERR_ARGUMENT, "handle is a null pointer");
     *handle = 0;
+    (void)annsph::isa::active();  // a refused ANNSPH_ISA (a level this CPU lacks) fails here, with its reason
     if (!path) return fail(ANNSPH_EOS_ERR_ARGUMENT, "path is a null pointer");
     if (policy < ANNSPH_EOS_POLICY_ERROR || policy > ANNSPH_EOS_POLICY_CLAMP)
       return fail(ANNSPH_EOS_ERR_ARGUMENT, "policy " + std::to_string(policy) +
