@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "annsph/common/error.hpp"
+#include "annsph/common/isa.hpp"
 
 #include "annsph_git_commit.h"  // generated at build time (cmake/git_commit.cmake)
 
@@ -79,7 +80,7 @@ std::string sha256_text(const std::string& text) {
 
 nlohmann::json provenance_record(const std::string& tool) {
   return {{"tool", tool}, {"annsph_commit", git_commit()}, {"host", host_description()},
-          {"created_utc", utc_timestamp()}};
+          {"created_utc", utc_timestamp()}, {"kernels_isa", isa::describe()}};
 }
 
 }  // namespace annsph
