@@ -15,11 +15,15 @@
 # FMA contraction is the project's (-ffp-contract=fast): v3 and v4 fuse multiply-adds and the
 # baseline and v2 cannot, so results agree across levels to rounding, not bit for bit.
 set(ANNSPH_ISA_LEVELS baseline v2 v3 v4)
+# The levels above baseline are tuned for a current core: with GCC 12's generic tuning the
+# net's layer loop (eos/src/ann_block_kernels.hpp) vectorises with lane shuffles and runs at the
+# baseline's speed (bench/results/portable_build.md). The baseline level is the plain default.
+set(ANNSPH_ISA_TUNE znver3 CACHE STRING "-mtune for the x86-64-v2/v3/v4 copies of the kernels")
 set(_annsph_isa_flags_baseline "")
-set(_annsph_isa_flags_v2 -march=x86-64-v2)
-set(_annsph_isa_flags_v3 -march=x86-64-v3)
+set(_annsph_isa_flags_v2 -march=x86-64-v2 -mtune=${ANNSPH_ISA_TUNE})
+set(_annsph_isa_flags_v3 -march=x86-64-v3 -mtune=${ANNSPH_ISA_TUNE})
 # GCC 12 warns inside its own AVX-512 intrinsics headers when Eigen uses them (false positive).
-set(_annsph_isa_flags_v4 -march=x86-64-v4 -Wno-maybe-uninitialized)
+set(_annsph_isa_flags_v4 -march=x86-64-v4 -mtune=${ANNSPH_ISA_TUNE} -Wno-maybe-uninitialized)
 set(_annsph_isa_script ${CMAKE_CURRENT_LIST_DIR}/annsph_isa_objects.cmake)
 
 function(annsph_isa_kernels target)
@@ -53,7 +57,7 @@ function(annsph_isa_kernels target)
     add_custom_command(OUTPUT ${out} ${extra_out}
       COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:${lib}>,|>" -DOUT=${out} -DLIB=${target}
               -DLEVEL=${level} "-DLEVELS=${levels}" -DLD=${CMAKE_LINKER} -DNM=${CMAKE_NM}
-              -DOBJCOPY=${CMAKE_OBJCOPY} ${extra_arg} -P ${_annsph_isa_script}
+              -DOBJCOPY=${CMAKE_OBJCOPY} -DOBJDUMP=${CMAKE_OBJDUMP} ${extra_arg} -P ${_annsph_isa_script}
       DEPENDS ${lib} $<TARGET_OBJECTS:${lib}> ${_annsph_isa_script}
       COMMENT "ISA ${level} kernels of ${target}" VERBATIM)
     list(APPEND outputs ${out})

@@ -1,7 +1,7 @@
 # cmake -P script run at build time by annsph_isa_kernels() (cmake/annsph_isa.cmake), once per
 # ISA level of one kernel library:
 #   -DOBJECTS=a.o|b.o  -DOUT=lib_v3.o  -DLIB=annsph_eos  -DLEVEL=v3  -DLEVELS=baseline|v2|v3|v4
-#   -DLD=ld -DNM=nm -DOBJCOPY=objcopy  [-DDISPATCH_C=lib_dispatch.c, baseline only]
+#   -DLD=ld -DNM=nm -DOBJCOPY=objcopy -DOBJDUMP=objdump  [-DDISPATCH_C=lib_dispatch.c, baseline only]
 # It links the level's objects into one relocatable object and renames its symbols so that the
 # levels cannot mix in the final link:
 #  - every level: each global function the kernel sources define (nm type T, the entry points)
@@ -10,9 +10,13 @@
 #  - levels above baseline: every other global the objects define (inline functions and
 #    template instances from headers: the standard library, Eigen, simd) is renamed the same
 #    way, so a copy compiled for AVX-512 can never be the one baseline code calls. The baseline
-#    level keeps those names, so they merge with the rest of the program as before.
+#    level keeps those names, so they merge with the rest of the program as before, except
+#    where such a copy refers to an entry point (a vtable, an inline caller): the reference would
+#    bind to the baseline variant and skip the dispatch, so those copies are renamed too (and the
+#    rest of the program uses its own, which refer to the trampolines).
 # Global data defined by a kernel source (one copy per level would diverge) and GNU ifuncs
 # (target_clones) are refused.
+cmake_policy(VERSION 3.25)
 string(REPLACE "|" ";" OBJECTS "${OBJECTS}")
 string(REPLACE "|" ";" LEVELS "${LEVELS}")
 get_filename_component(dir "${OUT}" DIRECTORY)
@@ -46,6 +50,57 @@ foreach(line IN LISTS lines)
     string(APPEND renames "${sym} ${sym}.annsph_${LIB}_${LEVEL}\n")
   endif()
 endforeach()
+if(LEVEL STREQUAL "baseline")
+  # weak definitions by section, and what each section refers to (objdump -t, objdump -r)
+  execute_process(COMMAND "${OBJDUMP}" -t "${merged}" OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+  execute_process(COMMAND "${OBJDUMP}" -r "${merged}" OUTPUT_VARIABLE relocs RESULT_VARIABLE rc2)
+  if(rc OR rc2)
+    message(FATAL_ERROR "annsph_isa: ${OBJDUMP} failed on ${merged}")
+  endif()
+  string(REPLACE "\n" ";" syms "${syms}")
+  set(weak_sections)
+  foreach(line IN LISTS syms)
+    if(line MATCHES "^[0-9a-f]+ (.......) ([^\t]+)\t[0-9a-f]+ +(.+)$")
+      string(SUBSTRING "${CMAKE_MATCH_1}" 0 1 scope)
+      string(SUBSTRING "${CMAKE_MATCH_1}" 1 1 weak)
+      if(weak STREQUAL "w" OR scope STREQUAL "u")
+        list(APPEND weak_sections "${CMAKE_MATCH_2}")
+        list(APPEND "S:${CMAKE_MATCH_2}" "${CMAKE_MATCH_3}")
+      endif()
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES weak_sections)
+  string(REPLACE "\n" ";" relocs "${relocs}")
+  set(section "")
+  foreach(line IN LISTS relocs)
+    if(line MATCHES "^RELOCATION RECORDS FOR \\[(.+)\\]:$")
+      set(section "${CMAKE_MATCH_1}")
+    elseif(line MATCHES "^[0-9a-f]+ +R_[A-Z0-9_]+ +([^-+ ]+)")
+      list(APPEND "R:${section}" "${CMAKE_MATCH_1}")
+    endif()
+  endforeach()
+  set(renamed ${entries})
+  set(changed TRUE)
+  while(changed)
+    set(changed FALSE)
+    foreach(sec IN LISTS weak_sections)
+      if(DEFINED "done:${sec}")
+        continue()
+      endif()
+      foreach(ref IN LISTS "R:${sec}")
+        if(ref IN_LIST renamed)
+          set("done:${sec}" TRUE)
+          foreach(sym IN LISTS "S:${sec}")
+            list(APPEND renamed "${sym}")
+            string(APPEND renames "${sym} ${sym}.annsph_${LIB}_${LEVEL}\n")
+          endforeach()
+          set(changed TRUE)
+          break()
+        endif()
+      endforeach()
+    endforeach()
+  endwhile()
+endif()
 if(bad)
   list(JOIN bad "\n  " b)
   message(FATAL_ERROR "annsph_isa: the kernel sources of ${LIB} define global data or ifuncs, which cannot be "
