@@ -6,8 +6,10 @@
 # (annsph/common/isa.hpp: the best the CPU supports, or ANNSPH_ISA). Without dispatch the
 # sources are compiled once, with the project's flags, as any other source.
 #
-# What a kernel source must respect (the script refuses the first two):
+# What a kernel source must respect (the script refuses the first three):
 #  - no global data (one copy per level would diverge) and no target_clones;
+#  - a class with virtual entry points has its key function (first non-inline virtual) outside
+#    the kernel sources, so its vtable holds the dispatching names;
 #  - its global functions are the entry points: their arguments must not depend on the ISA
 #    (no simd vectors or fixed-size Eigen objects by value); Eigen's alignment is held at 16
 #    bytes at every level so matrices allocated at one level are valid at another.

@@ -8,7 +8,7 @@ add_library(annsph_solver STATIC
   measure/footprint.cpp measure/shot_shape.cpp
   sph/particles.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/rod_geometry.cpp
   material/material.cpp material/elastic.cpp material/j2.cpp material/j2_config.cpp material/material_config.cpp
-  material/dislocation/slip_systems.cpp material/dislocation/dislocation_config.cpp
+  material/dislocation/slip_systems.cpp material/dislocation/dislocation_config.cpp material/dislocation/dislocation_material_vtable.cpp
   material/eos/solver_eos.cpp material/eos/eos_config.cpp
   parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp run/simulation_parallel.cpp
   scene/scene.cpp scene/scene_identity.cpp run/simulation.cpp

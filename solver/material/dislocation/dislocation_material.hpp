@@ -12,7 +12,9 @@ class DislocationMaterial : public Material {
  public:
   explicit DislocationMaterial(DislocationParams prm) : prm_(prm) {}
   double heat_fraction() const override { return 1 - prm_.eta; }
-  std::string name() const override { return "dislocation"; }
+  // Defined out of line (dislocation_material_vtable.cpp) as the class's first such virtual, so
+  // the vtable is emitted outside the per-ISA kernel sources and calls through it dispatch.
+  std::string name() const override;
   void initialise(sph::Particles& p, std::uint64_t seed) override;
   StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) override;
   std::vector<sph::Field*> state() override;
