@@ -59,7 +59,7 @@ function(annsph_isa_kernels target)
     add_custom_command(OUTPUT ${out} ${extra_out}
       COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:${lib}>,|>" -DOUT=${out} -DLIB=${target}
               -DLEVEL=${level} "-DLEVELS=${levels}" -DLD=${CMAKE_LINKER} -DNM=${CMAKE_NM}
-              -DOBJCOPY=${CMAKE_OBJCOPY} -DOBJDUMP=${CMAKE_OBJDUMP} ${extra_arg} -P ${_annsph_isa_script}
+              -DOBJCOPY=${CMAKE_OBJCOPY} -DOBJDUMP=${CMAKE_OBJDUMP} -DREADELF=${CMAKE_READELF} ${extra_arg} -P ${_annsph_isa_script}
       DEPENDS ${lib} $<TARGET_OBJECTS:${lib}> ${_annsph_isa_script}
       COMMENT "ISA ${level} kernels of ${target}" VERBATIM)
     list(APPEND outputs ${out})

@@ -1,7 +1,7 @@
 # cmake -P script run at build time by annsph_isa_kernels() (cmake/annsph_isa.cmake), once per
 # ISA level of one kernel library:
 #   -DOBJECTS=a.o|b.o  -DOUT=lib_v3.o  -DLIB=annsph_eos  -DLEVEL=v3  -DLEVELS=baseline|v2|v3|v4
-#   -DLD=ld -DNM=nm -DOBJCOPY=objcopy -DOBJDUMP=objdump  [-DDISPATCH_C=lib_dispatch.c, baseline only]
+#   -DLD=ld -DNM=nm -DOBJCOPY=objcopy -DOBJDUMP=objdump -DREADELF=readelf  [-DDISPATCH_C=lib_dispatch.c, baseline only]
 # It links the level's objects into one relocatable object and renames its symbols so that the
 # levels cannot mix in the final link:
 #  - every level: each global function the kernel sources define (nm type T, the entry points)
@@ -105,6 +105,41 @@ if(LEVEL STREQUAL "baseline")
     endforeach()
   endwhile()
 endif()
+# COMDAT groups: a group whose members were renamed gets a renamed signature too (a D5 group of
+# constructors or destructors has a signature no member carries); otherwise the final link keeps
+# one group per signature across the levels and the discarded level's references dangle.
+execute_process(COMMAND "${READELF}" -g -W "${merged}" OUTPUT_VARIABLE groups RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "annsph_isa: ${READELF} failed on ${merged}")
+endif()
+string(REPLACE "\n" ";" groups "${groups}")
+set(signature "")
+set(rename_group FALSE)
+macro(_annsph_close_group)
+  if(NOT signature STREQUAL "" AND (rename_group OR NOT LEVEL STREQUAL "baseline"))
+    string(APPEND renames "${signature} ${signature}.annsph_${LIB}_${LEVEL}\n")
+  endif()
+endmacro()
+foreach(line IN LISTS groups)
+  if(line MATCHES "^COMDAT group section .* \\[(.+)\\] contains")
+    _annsph_close_group()
+    set(signature "${CMAKE_MATCH_1}")
+    set(rename_group FALSE)
+  elseif(LEVEL STREQUAL "baseline" AND line MATCHES "^ +\\[ *[0-9]+\\] +([^ ]+)$")
+    foreach(sym IN LISTS "S:${CMAKE_MATCH_1}")
+      if(sym IN_LIST renamed)
+        set(rename_group TRUE)
+      endif()
+    endforeach()
+  endif()
+endforeach()
+_annsph_close_group()
+# a signature that is also a renamed symbol's name appears twice: objcopy takes the first
+string(REPLACE "\n" ";" rlines "${renames}")
+list(REMOVE_DUPLICATES rlines)
+list(REMOVE_ITEM rlines "")
+list(JOIN rlines "\n" renames)
+string(APPEND renames "\n")
 if(bad)
   list(JOIN bad "\n  " b)
   message(FATAL_ERROR "annsph_isa: the kernel sources of ${LIB} define global data or ifuncs, which cannot be "

@@ -29,8 +29,11 @@ set_target_properties(annsph_eos_shared PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/annsph_eos.map)
 add_library(annsph::eos ALIAS annsph_eos_shared)
 
+# (TARGET_OBJECTS leaves out the per-ISA kernel objects, cmake/annsph_isa.cmake: they come from its property)
 add_library(annsph_eos_static STATIC
-  $<TARGET_OBJECTS:annsph_eos_capi> $<TARGET_OBJECTS:annsph_eos> $<TARGET_OBJECTS:annsph_common>)
+  $<TARGET_OBJECTS:annsph_eos_capi> $<TARGET_OBJECTS:annsph_eos> $<TARGET_OBJECTS:annsph_common>
+  $<TARGET_PROPERTY:annsph_eos,ANNSPH_ISA_OBJECTS>)
+add_dependencies(annsph_eos_static annsph_eos)
 target_include_directories(annsph_eos_static INTERFACE ${_capi_includes})
 set_target_properties(annsph_eos_static PROPERTIES
   OUTPUT_NAME annsph_eos EXPORT_NAME eos_static LINKER_LANGUAGE CXX
