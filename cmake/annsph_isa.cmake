@@ -12,7 +12,8 @@
 #    the kernel sources, so its vtable holds the dispatching names;
 #  - its global functions are the entry points: their arguments must not depend on the ISA
 #    (no simd vectors or fixed-size Eigen objects by value); Eigen's alignment is held at 16
-#    bytes at every level so matrices allocated at one level are valid at another.
+#    bytes and its allocator at plain malloc at every level (as in the rest of the program), so a
+#    matrix allocated at one level is valid, and freed correctly, at another.
 # INCLUDES: TARGET's own include directories. LINK: the targets whose usage requirements (include paths, definitions) the sources need.
 # FMA contraction is the project's (-ffp-contract=fast): v3 and v4 fuse multiply-adds and the
 # baseline and v2 cannot, so results agree across levels to rounding, not bit for bit.
@@ -45,7 +46,7 @@ function(annsph_isa_kernels target)
     target_link_libraries(${lib} PRIVATE ${K_LINK})
     target_include_directories(${lib} PRIVATE ${K_INCLUDES})
     target_compile_options(${lib} PRIVATE ${_annsph_isa_flags_${level}})
-    target_compile_definitions(${lib} PRIVATE ANNSPH_ISA_LEVEL=${index} EIGEN_MAX_ALIGN_BYTES=16)
+    target_compile_definitions(${lib} PRIVATE ANNSPH_ISA_LEVEL=${index} EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
     if(K_PIC)
       set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     endif()
