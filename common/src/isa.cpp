@@ -37,9 +37,22 @@ bool cpu_has(Level l) {
   __builtin_cpu_init();  // needed before static constructors have run
   switch (l) {
     case Level::baseline: return true;
+#if defined(__clang__)
+    // clang (the sanitizer build, which has one copy of the kernels) does not know the level names:
+    // the levels' defining features instead (x86-64 psABI).
+    case Level::v2:
+      return __builtin_cpu_supports("popcnt") && __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("ssse3");
+    case Level::v3:
+      return cpu_has(Level::v2) && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") &&
+             __builtin_cpu_supports("fma");
+    case Level::v4:
+      return cpu_has(Level::v3) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+#else
     case Level::v2: return __builtin_cpu_supports("x86-64-v2");
     case Level::v3: return __builtin_cpu_supports("x86-64-v3");
     case Level::v4: return __builtin_cpu_supports("x86-64-v4");
+#endif
   }
   return false;
 #else
