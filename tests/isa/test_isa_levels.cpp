@@ -196,7 +196,9 @@ TEST(IsaLevels, TheToolsTakeANNSPH_ISAAndAgreeAtEveryLevel) {
     }
     for (const char* key : {"final_length_mm", "final_diameter_mm"})
       EXPECT_NEAR(s[key].get<double>(), ref_summary[key].get<double>(), 1e-4 * ref_summary[key].get<double>()) << key;
-    for (std::size_t i = 0; i < csv.size(); ++i) ASSERT_LT(test::rel(csv[i], ref_csv[i]), 1e-12) << "value " << i;
+    // The shipped net's smooth activation (model.md eq. (26s)) evaluates exp and log1p with each level's own
+    // vector maths and FMA contraction: a few ulps more apart than the Leaky ReLU's products.
+    for (std::size_t i = 0; i < csv.size(); ++i) ASSERT_LT(test::rel(csv[i], ref_csv[i]), 1e-11) << "value " << i;
   }
   for (const char* bad : {"v9", "avx512"}) {
     const auto r = test::run(with(bad) + SPH_TAYLOR_EXE + " --scene " + (dir / "s.json").string() + " --out " +
