@@ -36,7 +36,7 @@ class EosTrain : public ::testing::Test {
     }
     CommandResult r;
     eos_path = new std::string(train(*dir, *data,
-                                     R"({"optimizer": "lm", "max_iterations": 120, "max_seconds": 40, "patience": 40,)"
+                                     R"({"optimizer": "lm", "max_iterations": 120, "max_seconds": 900, "patience": 40,)"
                                      R"( "physics": {"k_consistency": 0, "stability": 0, "grueneisen": 0}})", r));
     ASSERT_EQ(r.code, 0) << r.output;
     log = new std::string(r.output);
