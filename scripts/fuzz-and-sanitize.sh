@@ -15,7 +15,10 @@ JOBS="$(nproc)"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fsanitize=fuzzer-no-link"
 # MPI and LAMMPS keep allocations to process exit by design: leaks are not findings here. Set before
 # the build too: gtest_discover_tests runs each test executable to list its tests.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
+# allocator_may_return_null: a C library (libhdf5 on a hostile file's sizes) gets NULL from malloc as it would
+# in production and reports the failure; operator new still aborts on an impossible size, so our own
+# unbounded allocations are still found.
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 phase_start=0
 phase() { phase_start=$(date +%s); echo "sanitize: $1 ($(date -u +%H:%M:%S) UTC, load $(cut -d' ' -f1 /proc/loadavg))"; }

@@ -136,6 +136,13 @@ AnnNet read_annp(std::istream& in, const std::string& name) {
 
   src.require(line, "the free-text line 3");
 
+  // Bound what the header makes us allocate before the numbers that would fill it are read.
+  constexpr double kMaxWeights = 1 << 24;
+  for (long j = 1; j < L; ++j)
+    if (static_cast<double>(sizes[j]) * sizes[j - 1] > kMaxWeights)
+      src.fail("layers " + std::to_string(j) + " and " + std::to_string(j + 1) + " (" + std::to_string(sizes[j - 1]) +
+               " x " + std::to_string(sizes[j]) + ") imply more than 16,777,216 weights: implausibly large");
+
   std::vector<Eigen::MatrixXd> weights;
   for (long j = 1; j < L; ++j) {
     Eigen::MatrixXd w(sizes[j], sizes[j - 1]);
