@@ -100,19 +100,6 @@ void Comm::ordered_sum(std::span<double> acc, const std::function<void(std::span
   MPI_Bcast(acc.data(), n, MPI_DOUBLE, size_ - 1, comm_);
 }
 
-void Comm::allgather(std::vector<double>& field, const std::vector<Range>& ranges) const {
-  if (serial() || field.empty()) return;
-  const MpiTimer timer(*this);
-  std::vector<int> counts(size_), displs(size_);
-  for (int r = 0; r < size_; ++r)
-    counts[r] = static_cast<int>(ranges[r].size()), displs[r] = static_cast<int>(ranges[r].first);
-  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, field.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
-}
-
-}  // namespace annsph::parallel
-
-namespace annsph::parallel {
-
 void Comm::gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
                   int root) const {
   if (serial()) {

@@ -42,8 +42,6 @@ class Comm {
   // rank's totals. Needs what the slabs give: rank r's global ids all below rank r+1's. A chain:
   // its latency grows with the rank count (a few such sums per step).
   void ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const;
-  // Every rank ends with the whole field: rank r contributes [ranges[r].first, ranges[r].last).
-  void allgather(std::vector<double>& field, const std::vector<Range>& ranges) const;
   // Root ends with the whole field (of ranges.back().last values, in global-id order): rank r sends
   // its `count` values of the ids [ranges[r].first, ranges[r].last).
   void gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
