@@ -10,6 +10,7 @@
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
 #   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
 #   make -C pipelines reproduce               # the article's own model column of Table A1 (an hour or more)
+#   make -C pipelines weak-scaling            # sph-weak on 1 to 8 ranks, fixed particles per rank (minutes)
 #   make -C pipelines clean-report | clean-all
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
@@ -77,7 +78,7 @@ SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify weak-scaling report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -183,6 +184,22 @@ $(RUN)/reproduce/reproduce.md: $(STUDY_EOS) $(TABLE) $(REPRO_TEMPLATE) $(BIN)/sp
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --seeds $(REPRO_SEEDS) --jobs $(NPROC) \
 	  $(if $(REPRO_VARIANTS),--variant article $(foreach v,$(REPRO_VARIANTS),--variant '$(v)')) 2>&1 | tee $(@D)/reproduce.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== reproduce FAILED: see $(@D)/reproduce.log"; exit 1; }
+
+# Weak scaling (not part of `all`): the same particles per rank on each rank count, the rod growing with
+# it (bench/results/weak_scaling.md). More ranks than cores is fine for the memory and traffic columns;
+# the time columns measure scaling only with a core per rank.
+WEAK_RANKS ?= 1 2 3 4 5 6 7 8
+WEAK_PER_RANK ?= 20000
+WEAK_STEPS ?= 24
+WEAK_SCENE ?= $(ROOT)/solver/scenes/taylor_92.6_fast.json
+WEAK_MPIRUN ?= mpirun --allow-run-as-root --oversubscribe -np
+weak-scaling: $(BIN)/sph-weak $(WEAK_SCENE)
+	@mkdir -p $(RUN)/weak-scaling && rm -f $(RUN)/weak-scaling/weak.md
+	@echo "== weak-scaling: $(WEAK_PER_RANK) particles per rank on $(WEAK_RANKS) ranks -> $(RUN)/weak-scaling/weak.md"
+	@for r in $(WEAK_RANKS); do \
+	  OMP_NUM_THREADS=1 $(WEAK_MPIRUN) $$r $(BIN)/sph-weak --scene $(WEAK_SCENE) --per-rank $(WEAK_PER_RANK) \
+	    --steps $(WEAK_STEPS) --record $(RUN)/weak-scaling/weak.md || { echo "== weak-scaling FAILED on $$r ranks"; exit 1; }; \
+	done
 
 report: $(CHECK) $(SHOTS) $(CAL)
 	@mkdir -p $(RUN)/report

@@ -164,7 +164,9 @@ run::RunState read_checkpoint(const std::string& path, const OwnedParticles& sto
     throw InputError(path + ": checkpoint was written for another scene: " + std::to_string(r.particles) + " " +
                      r.material + " particles, the scene has " + std::to_string(p.total) + " " + m.name());
   run::RunState s;
-  for (auto& c : s.gradient_correction) c.assign(p.n, 0.0);
+  // per particle, or empty when the scene has no gradient correction (Rates::A)
+  const bool correction = f.length("/gradient_correction_0") > 0;
+  for (auto& c : s.gradient_correction) c.assign(correction ? p.n : 0, 0.0);
   // read everything before replacing anything: an error leaves the simulation as it was built
   auto named = fields(p, m, s.gradient_correction);
   s.eos_state = f.exists("/eos/T");

@@ -42,6 +42,7 @@ template <class T>
 T reduce(const Comm& c, T v, MPI_Datatype t, MPI_Op op) {
   if (c.serial()) return v;
   const MpiTimer timer(c);
+  c.count_collective(sizeof(T));
   T r{};
   MPI_Allreduce(&v, &r, 1, t, op, c.handle());
   return r;
@@ -58,6 +59,7 @@ bool Comm::any(bool v) const { return reduce(*this, static_cast<int>(v), MPI_INT
 void Comm::sum(std::int64_t* v, int n) const {
   if (serial()) return;
   const MpiTimer timer(*this);
+  count_collective(8 * static_cast<std::size_t>(n));
   MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, comm_);
 }
 
@@ -65,6 +67,7 @@ bool Comm::bcast(bool v, int root) const {
   if (serial()) return v;
   const MpiTimer timer(*this);
   int x = v;
+  count_collective(rank_ == root ? sizeof x : 0);
   MPI_Bcast(&x, 1, MPI_INT, root, comm_);
   return x != 0;
 }
@@ -73,6 +76,8 @@ void Comm::bcast(std::string& s, int root) const {
   if (serial()) return;
   const MpiTimer timer(*this);
   long len = static_cast<long>(s.size());
+  count_collective(rank_ == root ? sizeof len : 0);
+  count_collective(rank_ == root ? s.size() : 0);
   MPI_Bcast(&len, 1, MPI_LONG, root, comm_);
   s.resize(static_cast<std::size_t>(len));
   MPI_Bcast(s.data(), static_cast<int>(len), MPI_CHAR, root, comm_);
@@ -82,6 +87,7 @@ std::vector<double> Comm::allgather(double v) const {
   std::vector<double> all(size_, v);
   if (serial()) return all;
   const MpiTimer timer(*this);
+  count_collective(sizeof v);
   MPI_Allgather(&v, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
   return all;
 }
@@ -96,7 +102,8 @@ void Comm::ordered_sum(std::span<double> acc, const std::function<void(std::span
   }
   add(acc);
   const MpiTimer timer(*this);
-  if (rank_ + 1 < size_) MPI_Send(acc.data(), n, MPI_DOUBLE, rank_ + 1, kTag, comm_);
+  if (rank_ + 1 < size_) MPI_Send(acc.data(), n, MPI_DOUBLE, rank_ + 1, kTag, comm_), count_send(8 * acc.size());
+  count_collective(rank_ == size_ - 1 ? 8 * acc.size() : 0);
   MPI_Bcast(acc.data(), n, MPI_DOUBLE, size_ - 1, comm_);
 }
 
@@ -111,6 +118,7 @@ void Comm::gather(const double* mine, std::size_t count, std::vector<double>& wh
   for (int r = 0; r < size_; ++r)
     counts[r] = static_cast<int>(ranges[r].size()), displs[r] = static_cast<int>(ranges[r].first);
   if (rank_ == root) whole.resize(ranges.back().last);
+  count_collective(8 * count);
   MPI_Gatherv(mine, static_cast<int>(count), MPI_DOUBLE, rank_ == root ? whole.data() : nullptr, counts.data(),
               displs.data(), MPI_DOUBLE, root, comm_);
 }

@@ -17,6 +17,15 @@
 
 namespace annsph::parallel {
 
+// What a rank has sent since the start, counted where it is sent (here and in halo.cpp, migrate.cpp).
+// Units: bytes of payload, messages.
+struct Traffic {
+  double bytes = 0;   // point to point: halo plans and exchanges, migration, the ordered-sum chain
+  long messages = 0;
+  long collectives = 0;          // reductions, broadcasts, gathers: each a latency of ~log2(ranks) hops
+  double collective_bytes = 0;   // this rank's contribution to them
+};
+
 class Comm {
  public:
   Comm() = default;        // one rank
@@ -50,11 +59,17 @@ class Comm {
   // Wall seconds this rank spent inside MPI (waiting for the others included), shared by copies.
   double seconds_in_mpi() const { return *mpi_s_; }
   void add_mpi_time(double s) const { *mpi_s_ += s; }
+  const Traffic& traffic() const { return *traffic_; }
+  void count_send(std::size_t bytes) const { traffic_->bytes += static_cast<double>(bytes), ++traffic_->messages; }
+  void count_collective(std::size_t bytes) const {
+    traffic_->collective_bytes += static_cast<double>(bytes), ++traffic_->collectives;
+  }
 
  private:
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
   std::shared_ptr<double> mpi_s_ = std::make_shared<double>(0.0);
+  std::shared_ptr<Traffic> traffic_ = std::make_shared<Traffic>();
 };
 
 // MPI for the lifetime of main(), initialised only when a launcher (mpirun, srun) started the

@@ -24,6 +24,7 @@ void Halo::plan(const Comm& comm, std::size_t first, std::size_t last, std::size
   double ext[2] = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (std::size_t i = own.first; i < own.last; ++i) ext[0] = std::min(ext[0], z[i]), ext[1] = std::max(ext[1], z[i]);
   std::vector<double> all(2 * nr);
+  comm.count_collective(sizeof ext);
   MPI_Allgather(ext, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, comm.handle());
   for (int r = 0; r < nr; ++r) {
     if (r == me || !near(ext, &all[2 * r], reach)) continue;
@@ -34,9 +35,11 @@ void Halo::plan(const Comm& comm, std::size_t first, std::size_t last, std::size
     peers_.push_back(std::move(p));
   }
   std::vector<MPI_Request> req(peers_.size());
-  for (std::size_t k = 0; k < peers_.size(); ++k)
+  for (std::size_t k = 0; k < peers_.size(); ++k) {
     MPI_Isend(peers_[k].send.data(), static_cast<int>(peers_[k].send.size()), MPI_UINT32_T, peers_[k].rank, kPlanTag,
               comm.handle(), &req[k]);
+    comm.count_send(4 * peers_[k].send.size());
+  }
   for (auto& p : peers_) {  // peers are in rank order and own ascending blocks: received_ stays sorted
     MPI_Status st;
     MPI_Probe(p.rank, kPlanTag, comm.handle(), &st);
@@ -81,6 +84,7 @@ void Halo::exchange(const Comm& comm, std::span<std::vector<double>* const> fiel
       for (std::size_t s = 0; s < p.send.size(); ++s) dst[s] = src[p.send[s]];
     }
     MPI_Isend(b.data(), static_cast<int>(b.size()), MPI_DOUBLE, p.rank, kFieldTag, comm.handle(), &req[2 * k + 1]);
+    comm.count_send(8 * b.size());
   }
   MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
   for (std::size_t k = 0; k < peers_.size(); ++k) {

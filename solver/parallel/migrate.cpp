@@ -45,6 +45,7 @@ std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std:
                 m.buf.begin() + f * m.ids.size());
     req.emplace_back();
     MPI_Isend(m.buf.data(), static_cast<int>(m.buf.size()), MPI_DOUBLE, m.rank, kMigrateTag, comm.handle(), &req.back());
+    comm.count_send(8 * m.buf.size());
   }
   MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
   std::size_t received = 0;

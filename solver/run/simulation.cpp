@@ -17,11 +17,12 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   eos_ = material::make_solver_eos(scene_.eos, scene_.T0);
   material_ = material::make_material(scene_.material);
   integrator_ = make_integrator(scene_.integrator);
-  sph::place_rod(p_, scene_.length, scene_.diameter, scene_.spacing);  // every rank places all, identically
-  ranges_ = partitioner_->initial(p_.total, comm_.size());
-  p_.first = ranges_[comm_.rank()].first;
-  p_.last = ranges_[comm_.rank()].last;
-  rebase(p_.first, p_.last - p_.first);  // keeps its own slab (the halo joins at the list build)
+  // each rank places its own slab only, with the ids and coordinates of the whole rod (the halo
+  // joins at the list build)
+  const sph::RodLattice lattice(scene_.length, scene_.diameter, scene_.spacing);
+  ranges_ = partitioner_->initial(lattice.total(), comm_.size());
+  lattice.place(p_, ranges_[comm_.rank()].first, ranges_[comm_.rank()].last);
+  stats_placed_ = p_.n;
   p_.kernel_scale =
       scene_.kernel_normalisation == sph::KernelNormalisation::lattice ? 1.0 / sph::bcc_gradient_normalisation() : 1.0;
   const material::InitialState init = eos_->zero_pressure_state(scene_.T0);  // P = 0 at T0
@@ -30,7 +31,7 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   std::fill(p_.E.begin(), p_.E.end(), init.E);
   std::fill(p_.v[2].begin(), p_.v[2].end(), -scene_.impact_velocity);
   anvil_.z_wall = scene_.spacing / 4;  // particle centres stay half a plane spacing above the anvil
-  rates_.resize(p_.n);
+  rates_.resize(p_.n, scene_.gradient_correction != sph::Correction::none);
   material_->initialise(p_, scene_.orientation_seed);
   stats_.eos_out_of_range += eos_->evaluate(p_);
   gauge_ = sph::RodGauge::calibrate(p_, scene_.length, scene_.diameter, reduce_min(), reduce_max());
@@ -50,7 +51,8 @@ void Simulation::restore(RunState s) {
   clock_ = s.clock;
   energy_ = s.energy;
   gauge_ = s.gauge;
-  if (s.gradient_correction[0].size() == p_.n) rates_.A = std::move(s.gradient_correction);
+  if (s.gradient_correction[0].size() == p_.n && scene_.gradient_correction != sph::Correction::none)
+    rates_.A = std::move(s.gradient_correction);
   whole_at_ = -1;
   if (!s.eos_state) eos_->evaluate(p_);  // an older checkpoint: for the owned particles only
   if (s.build_positions[0].size() == p_.n) {

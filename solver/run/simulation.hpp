@@ -56,6 +56,7 @@ class Simulation {
   void repartition(const std::vector<parallel::Range>& ranges);
   const std::vector<parallel::Range>& partition() const { return ranges_; }
   std::size_t migrated() const { return stats_migrated_; }  // particles this rank received in hand-overs
+  std::size_t placed() const { return stats_placed_; }  // particles this rank placed at the start (its slab)
   const scene::Scene& scene() const { return scene_; }
   // This rank's particles (p.first .. p.last owned, p.halo mirrored; local index = global id - p.base).
   sph::Particles& particles() { return p_; }
@@ -140,6 +141,7 @@ class Simulation {
   long whole_at_ = -1;    // the step whole_ holds (the state changes only in step())
   long balanced_at_ = 0;
   std::size_t stats_migrated_ = 0;
+  std::size_t stats_placed_ = 0;
 };
 
 }  // namespace annsph::run

@@ -14,13 +14,16 @@ void Particles::resize(std::size_t count) {
     for (auto& c : *t) c.assign(count, 0.0);
 }
 
-void Rates::resize(std::size_t count) {
+void Rates::resize(std::size_t count, bool correction) {
   for (auto& c : dv) c.assign(count, 0.0);
   drho.assign(count, 0.0);
   dE.assign(count, 0.0);
   anvil_v2.assign(count, 0.0);
   for (auto& c : L) c.assign(count, 0.0);
-  for (int k = 0; k < 9; ++k) A[k].assign(count, k % 4 == 0 ? 1.0 : 0.0);
+  for (int k = 0; k < 9; ++k) {
+    if (correction) A[k].assign(count, k % 4 == 0 ? 1.0 : 0.0);
+    else Field().swap(A[k]);
+  }
 }
 
 }  // namespace annsph::sph

@@ -72,9 +72,11 @@ struct Rates {
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)
   Tensor L;       // velocity gradient, L_ij = d v_j / d x_i (model.md §0)
-  Tensor A;       // gradient correction -G^-1 per particle (identity without correction), from the last kinematic pass
+  // gradient correction -G^-1 per particle (identity where G is singular), from the last kinematic
+  // pass; allocated only for a scene with a correction (empty: none, nothing reads it)
+  Tensor A;
   Field anvil_v2; // m^2/s^2: twice the specific kinetic energy the anvil took in the step (run/integrators/anvil.hpp)
-  void resize(std::size_t count);
+  void resize(std::size_t count, bool correction = true);
 };
 
 }  // namespace annsph::sph

@@ -175,7 +175,9 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       }
       out.drho[i] = drho_i;
       out.dE[i] = dE_i + simd::sum(dEv);
-      for (int k = 0; k < 9; ++k) out.L[k][i] = L[k], out.A[k][i] = A[k];
+      for (int k = 0; k < 9; ++k) out.L[k][i] = L[k];
+      if constexpr (Moment)  // (A is allocated only with a correction)
+        for (int k = 0; k < 9; ++k) out.A[k][i] = A[k];
     }
   }
 }

@@ -5,25 +5,48 @@
 
 namespace annsph::sph {
 
-void place_rod(Particles& p, double L, double D, double h) {
+RodLattice::RodLattice(double L, double D, double h) : h_(h) {
   const double R = D / 2;
-  std::vector<double> xs, ys, zs;
-  const int nz = static_cast<int>(std::floor(L / (h / 2) + 1e-9));
+  nz_ = static_cast<std::size_t>(std::floor(L / (h / 2) + 1e-9));
   const int ni = static_cast<int>(std::ceil(R / h)) + 1;
-  for (int k = 0; k < nz; ++k) {
-    const double z = h / 4 + k * h / 2, off = (k % 2) ? 0.5 * h : 0.0;
+  for (int kind = 0; kind < 2; ++kind) {
+    const double off = kind ? 0.5 * h : 0.0;
     for (int i = -ni; i <= ni; ++i)
       for (int j = -ni; j <= ni; ++j) {
         const double x = (i + off / h) * h, y = (j + off / h) * h;
         // inclusive, as the article (63,125 particles for 8 x 40 mm at h = 0.4 mm)
-        if (x * x + y * y <= R * R * (1 + 1e-12)) xs.push_back(x), ys.push_back(y), zs.push_back(z);
+        if (x * x + y * y <= R * R * (1 + 1e-12)) sx_[kind].push_back(x), sy_[kind].push_back(y);
       }
   }
-  p.resize(xs.size());
-  p.x[0] = xs;
-  p.x[1] = ys;
-  p.x[2] = zs;
-  p.h = h;
+}
+
+std::size_t RodLattice::first_of_plane(std::size_t k) const {
+  return (k + 1) / 2 * sx_[0].size() + k / 2 * sx_[1].size();
+}
+
+void RodLattice::place(Particles& p, std::size_t first, std::size_t last) const {
+  last = std::min(last, total());
+  first = std::min(first, last);
+  p.resize(last - first);
+  p.total = total();
+  p.base = first;
+  p.h = h_;
+  std::size_t k = 0;
+  while (k < nz_ && first_of_plane(k + 1) <= first) ++k;
+  for (std::size_t id = first; id < last; ++k) {
+    const double z = h_ / 4 + static_cast<double>(k) * h_ / 2;
+    const auto& xs = sx_[k % 2];
+    const auto& ys = sy_[k % 2];
+    for (std::size_t s = id - first_of_plane(k); s < xs.size() && id < last; ++s, ++id) {
+      const std::size_t i = id - first;
+      p.x[0][i] = xs[s], p.x[1][i] = ys[s], p.x[2][i] = z;
+    }
+  }
+}
+
+void place_rod(Particles& p, double L, double D, double h) {
+  const RodLattice lattice(L, D, h);
+  lattice.place(p, 0, lattice.total());
 }
 
 namespace {

@@ -69,6 +69,44 @@ TEST(Scene, ImpossibleValuesAreRefusedWithTheirPath) {
   EXPECT_NE(error_of(j).find("/eos/file"), std::string::npos) << error_of(j);
 }
 
+// A rank places its slab alone (run/simulation.cpp): any block of ids of the lattice is the same
+// particles, bit for bit, as the same ids of the whole rod, and only that block is allocated.
+TEST(RodLattice, ABlockOfIdsIsTheWholeRodsBlock) {
+  const double L = 0.010, D = 0.006, h = 7e-4;
+  sph::Particles whole;
+  sph::place_rod(whole, L, D, h);
+  const sph::RodLattice lattice(L, D, h);
+  ASSERT_EQ(lattice.total(), whole.n);
+  EXPECT_EQ(lattice.first_of_plane(lattice.planes()), whole.n);
+  const std::size_t n = whole.n, plane = lattice.first_of_plane(1);
+  for (const auto [first, last] : std::vector<std::pair<std::size_t, std::size_t>>{
+           {0, n}, {0, 1}, {plane, 3 * plane}, {plane - 1, plane + 1}, {n / 3, 2 * n / 3 + 7}, {n - 5, n}, {n, n}}) {
+    sph::Particles p;
+    lattice.place(p, first, last);
+    ASSERT_EQ(p.n, last - first);
+    EXPECT_EQ(p.total, n);
+    EXPECT_EQ(p.base, first);
+    EXPECT_EQ(p.x[0].capacity(), p.n);  // nothing but the block
+    EXPECT_EQ(p.rho.size(), p.n);
+    long bad = 0;
+    for (std::size_t i = 0; i < p.n; ++i)
+      for (int d = 0; d < 3; ++d) bad += p.x[d][i] != whole.x[d][first + i];
+    EXPECT_EQ(bad, 0) << first << " .. " << last;
+  }
+}
+
+// The kernel-correction matrix is stored only for a scene with a correction.
+TEST(Simulation, TheCorrectionMatrixIsStoredOnlyWithACorrection) {
+  for (const std::string g : {"article", "corrected", "consistent"}) {
+    auto j = small_scene("elastic", 50);
+    j["velocity_gradient"] = g;
+    run::Simulation sim(scene::scene_from_json(j, "scene.json", "."));
+    for (int s = 0; s < 3; ++s) ASSERT_FALSE(sim.step().has_value());
+    const auto A = sim.run_state().gradient_correction;
+    EXPECT_EQ(A[0].size(), g == "article" ? 0 : sim.particles().n) << g;
+  }
+}
+
 TEST(Simulation, FreeSpinningElasticBodyConservesMomentaAndEnergy) {
   auto j = small_scene("elastic", 0);
   j["velocity_gradient"] = "consistent";  // the raw sums (37) turn the rotation into surface strain

@@ -91,6 +91,67 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
   }
 }
 
+// Start-up: every rank places only its own slab (no rank holds the whole rod), and what it stores
+// once the halo has joined, owned and halo particles alike, is the one-rank state at those ids.
+TEST(Decomposition, EachRankPlacesOnlyItsSlabAndStartsInTheOneRankState) {
+  for (const std::string material : {"dislocation", "j2"}) {
+    SCOPED_TRACE(material);
+    const auto j = small_scene(material, 150, "leapfrog");
+    run::Simulation one(make(j)), dist(make(j), world());
+    const auto& p = dist.particles();
+    const auto& q = one.particles();
+    const parallel::Range mine = dist.partition()[world().rank()];
+    EXPECT_EQ(dist.placed(), mine.size());
+    if (world().size() > 1) EXPECT_LT(dist.placed(), p.total);
+    EXPECT_EQ(p.global(p.first), mine.first);
+    EXPECT_EQ(p.global(p.last), mine.last);
+    EXPECT_EQ(p.n, p.last - p.first + p.halo.size());  // slab and halo only
+    // owned: everything a particle carries; halo: what the force pass reads
+    long bad = 0;
+    const auto differ = [&](const sph::Field& a, const sph::Field& b, std::size_t i) {
+      return a.empty() != b.empty() || (!a.empty() && a[i] != b[p.global(i)]);
+    };
+    const auto& ma = dist.material().state();
+    const auto& mb = one.material().state();
+    for (std::size_t i = p.first; i < p.last; ++i) {
+      for (int d = 0; d < 3; ++d) bad += differ(p.x[d], q.x[d], i) + differ(p.v[d], q.v[d], i);
+      bad += differ(p.rho, q.rho, i) + differ(p.E, q.E, i) + differ(p.P, q.P, i) + differ(p.T, q.T, i) +
+             differ(p.K, q.K, i) + differ(p.c, q.c, i);
+      for (int k = 0; k < 9; ++k) bad += differ(p.u[k], q.u[k], i) + differ(p.w[k], q.w[k], i) + differ(p.S[k], q.S[k], i);
+      for (std::size_t m = 0; m < ma.size(); ++m) bad += differ(*ma[m], *mb[m], i);
+    }
+    for (const std::uint32_t i : p.halo) {
+      for (int d = 0; d < 3; ++d) bad += differ(p.x[d], q.x[d], i) + differ(p.v[d], q.v[d], i);
+      bad += differ(p.rho, q.rho, i) + differ(p.P, q.P, i) + differ(p.c, q.c, i);
+      for (int k = 0; k < 9; ++k) bad += differ(p.S[k], q.S[k], i);
+    }
+    EXPECT_EQ(world().sum(bad), 0);
+    EXPECT_EQ(dist.initial_energy(), one.initial_energy());
+    EXPECT_EQ(dist.gauge().dz_offset, one.gauge().dz_offset);
+    EXPECT_EQ(dist.gauge().dd_offset, one.gauge().dd_offset);
+  }
+}
+
+// The traffic is counted where it is sent: nothing on one rank; on several, every rank sends its
+// halo to a neighbour every step.
+TEST(Decomposition, TheTrafficOfAStepIsCounted) {
+  const auto j = small_scene("dislocation", 150, "leapfrog");
+  const parallel::Comm comm = parallel::Comm::world();  // a counter of its own
+  run::Simulation dist(make(j), comm);
+  const parallel::Traffic before = comm.traffic();
+  for (int s = 0; s < 5; ++s) ASSERT_FALSE(dist.step().has_value());
+  const parallel::Traffic after = comm.traffic();
+  if (world().size() == 1) {
+    EXPECT_EQ(after.bytes, 0.0);
+    EXPECT_EQ(after.messages, 0);
+    EXPECT_EQ(after.collectives, 0);
+  } else {
+    EXPECT_GE(after.messages - before.messages, 5);
+    EXPECT_GE(after.bytes - before.bytes, 5 * 8.0 * dist.particles().halo.size() / 2);
+    EXPECT_GT(after.collectives, before.collectives);
+  }
+}
+
 TEST(Decomposition, HandingParticlesToOtherRanksMidRunChangesNothing) {
   auto j = small_scene("dislocation", 150, "leapfrog");
   run::Simulation one(make(j)), dist(make(j), world());
