@@ -10,6 +10,7 @@
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
 #   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
 #   make -C pipelines reproduce               # the article's own model column of Table A1 (an hour or more)
+#   make -C pipelines md-cost                 # md error against run time: atom counts x strain rates (hours)
 #   make -C pipelines clean-report | clean-all
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
@@ -77,7 +78,7 @@ SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify md-cost report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -183,6 +184,21 @@ $(RUN)/reproduce/reproduce.md: $(STUDY_EOS) $(TABLE) $(REPRO_TEMPLATE) $(BIN)/sp
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --seeds $(REPRO_SEEDS) --jobs $(NPROC) \
 	  $(if $(REPRO_VARIANTS),--variant article $(foreach v,$(REPRO_VARIANTS),--variant '$(v)')) 2>&1 | tee $(@D)/reproduce.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== reproduce FAILED: see $(@D)/reproduce.log"; exit 1; }
+
+# md error against run time (not part of `all`: hours on 2 cores): the md stage's 300/700 K isotherms at the
+# atom counts and strain rates of MD_COST_CONFIG against fixed-volume NVT reference runs (LAMMPS's lmp),
+# resumable, at most MD_COST_JOBS processes at nice 19 (pipelines/scripts/md_cost.py;
+# bench/results/md_cost/).
+MD_COST_CONFIG ?= $(ROOT)/pipelines/data/md_cost.json
+MD_COST_JOBS ?= 2
+md-cost: $(RUN)/md_cost/md_cost.md
+$(RUN)/md_cost/md_cost.md: $(MD_COST_CONFIG) $(BIN)/md-isotherms $(ROOT)/pipelines/scripts/md_cost.py
+	@mkdir -p $(@D)
+	@echo "== md-cost: $(MD_COST_CONFIG) -> $(@D) (log: $(@D)/sweep.log)"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/md_cost.py run --config $(MD_COST_CONFIG) --bin $(BIN) --out $(@D) \
+	  --jobs $(MD_COST_JOBS) 2>&1 | tee -a $(@D)/sweep.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== md-cost FAILED: see $(@D)/sweep.log"; exit 1; }
+	@$(PYTHON) $(ROOT)/pipelines/scripts/md_cost.py analyze --config $(MD_COST_CONFIG) --out $(@D)
 
 report: $(CHECK) $(SHOTS) $(CAL)
 	@mkdir -p $(RUN)/report
