@@ -213,13 +213,19 @@ def cmd_run(a):
     root = root_of(a.config)
     base = load(os.path.join(root, cfg["base_preset"]))
     out = os.path.abspath(a.out)
+    a.bin = os.path.abspath(a.bin)  # the runs start in their own folders
     os.makedirs(out, exist_ok=True)
     only = set(a.only.split(",")) if a.only else None
     pool = Pool(a.jobs)
     failed = []
 
-    def done_writer(path, extra):
+    def done_writer(path, extra, parts=()):
         def f(rc, wall, cpu):
+            if rc != 0 and parts and all(os.path.exists(p) for p in parts):
+                # every run finished, only the merged training set failed (e.g. too few isotherms for
+                # its Grueneisen data): the sweep reads the parts
+                extra = dict(extra, note="md-isotherms rc %d after all parts were written" % rc)
+                rc = 0
             if rc != 0:
                 failed.append(path)
                 return
@@ -253,7 +259,10 @@ def cmd_run(a):
                 m["potential"]["file"] = os.path.join("/usr/share/lammps/potentials", m["potential"]["file"])
             write_json(conf, m)
             argv = [os.path.join(a.bin, "md-isotherms"), "--config", conf, "--out", os.path.join(d, "isotherms.h5")]
-            pool.submit(name, argv, d, done_writer(os.path.join(d, "done.json"), {"cell": item}), os.path.join(d, "run.log"))
+            parts = [os.path.join(d, "isotherms.h5.parts", "T%dK_%s.h5" % (T, b)) for T in m["temperatures_K"]
+                     for b in ("compression", "tension")]
+            pool.submit(name, argv, d, done_writer(os.path.join(d, "done.json"), {"cell": item}, parts),
+                        os.path.join(d, "run.log"))
         else:
             d = os.path.join(out, "reference", item["name"])
             os.makedirs(d, exist_ok=True)
