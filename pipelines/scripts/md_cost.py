@@ -221,15 +221,16 @@ def cmd_run(a):
 
     def done_writer(path, extra, parts=()):
         def f(rc, wall, cpu):
+            record = dict(extra)
             if rc != 0 and parts and all(os.path.exists(p) for p in parts):
                 # every run finished, only the merged training set failed (e.g. too few isotherms for
                 # its Grueneisen data): the sweep reads the parts
-                extra = dict(extra, note="md-isotherms rc %d after all parts were written" % rc)
+                record["note"] = "md-isotherms rc %d after all parts were written" % rc
                 rc = 0
             if rc != 0:
                 failed.append(path)
                 return
-            write_json(path, dict(extra, wall_s=wall, cpu_s=cpu, load_at_end=os.getloadavg()[0],
+            write_json(path, dict(record, wall_s=wall, cpu_s=cpu, load_at_end=os.getloadavg()[0],
                                   finished_utc=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())))
         return f
 
@@ -339,6 +340,9 @@ def read_isotherm(parts, T, fit_points, merge=1):
     for b in ("tension", "compression"):
         p = os.path.join(parts, "T%dK_%s.h5" % (T, b))
         if not os.path.exists(p):
+            if b == "tension" and os.path.exists(os.path.join(parts, "T%dK_compression.h5" % T)):
+                br[b] = None  # a sweep stopped between the branches: the compression branch alone
+                continue
             return None
         with h5py.File(p, "r") as f:
             d = {k: f[k][:] for k in ("rho", "E", "P")}
@@ -358,10 +362,13 @@ def read_isotherm(parts, T, fit_points, merge=1):
             for k in ("rho", "E", "P"):
                 d[k] = d[k][: n * merge].reshape(n, merge).mean(axis=1)
         br[b] = d
-    iso = {k: np.concatenate([br["tension"][k][::-1], br["compression"][k]]) for k in ("rho", "E", "P")}
+    have = [br[b] for b in ("tension", "compression") if br[b] is not None]
+    iso = {k: np.concatenate(([br["tension"][k][::-1]] if br["tension"] else []) + [br["compression"][k]])
+           for k in ("rho", "E", "P")}
     iso["K"] = bulk_modulus_ls(iso["rho"], iso["P"], fit_points)
-    iso["wall_s"] = br["tension"]["wall_s"] + br["compression"]["wall_s"]
-    iso["atom_steps"] = br["tension"]["atom_steps"] + br["compression"]["atom_steps"]
+    iso["wall_s"] = sum(d["wall_s"] for d in have)
+    iso["atom_steps"] = sum(d["atom_steps"] for d in have)
+    iso["compression_only"] = br["tension"] is None
     return iso
 
 
@@ -433,17 +440,18 @@ def cmd_analyze(a):
             iso = read_isotherm(parts, T, fit_points)
             if iso is None:
                 continue
-            spacing_k = max(1, round(2e10 / c["strain_rate_per_s"]))
+            # blocks merged to the base preset's density spacing (its block_steps at its rate)
+            spacing_k = max(1, round(base["strain_rate_per_s"] / c["strain_rate_per_s"]))
             isoK = read_isotherm(parts, T, fit_points, merge=spacing_k)
             row = dict(cell=name, natoms=4 * c["repeat"] ** 3, rate=c["strain_rate_per_s"], T=T,
-                       short="short" in c, blocks=len(iso["rho"]), wall_s=iso["wall_s"], atom_steps=iso["atom_steps"],
+                       short="short" in c, compression_only=iso["compression_only"], blocks=len(iso["rho"]), wall_s=iso["wall_s"], atom_steps=iso["atom_steps"],
                        cell_wall_s=info.get("wall_s"), cell_cpu_s=info.get("cpu_s"),
                        full_isotherm_atom_steps=4 * c["repeat"] ** 3 * full_preset_steps(base, c["strain_rate_per_s"]),
                        rho_min=float(iso["rho"].min()), rho_max=float(iso["rho"].max()))
             for q in ("E_J_per_kg", "P_Pa", "K_Pa"):
                 key = {"E_J_per_kg": "E", "P_Pa": "P", "K_Pa": "K"}[q]
                 row["noise_" + q] = fit_noise(iso["rho"], iso[key])
-                row["noise1e-3_" + q] = fit_noise(isoK["rho"], isoK[key]) if q != "K_Pa" else float("nan")
+                row["noiseS_" + q] = fit_noise(isoK["rho"], isoK[key])
                 sig = row["noise_" + q]
                 for st in states:
                     if st["T"] != T or q not in st:
@@ -457,6 +465,23 @@ def cmd_analyze(a):
                     # few blocks: this understates it, by about 2x)
                     row["bias_se_%s_%s" % (q, lab)] = math.hypot(sig * lev, st[q + "_se"])
             rows.append(row)
+    # ---- expected test errors of a preset with this cell's noise (the error model of the config's
+    # "test_error_model": the net's error at de-noised test inputs combined in quadrature with the
+    # input noise's share, scaled by this cell's noise over the base preset's at the same T)
+    em = cfg.get("test_error_model")
+    base_name = cell_name({"repeat": base["lattice"]["repeat"], "strain_rate_per_s": base["strain_rate_per_s"]})
+    md_ref_steps = 4 * base["lattice"]["repeat"] ** 3 * full_preset_steps(base, base["strain_rate_per_s"])
+    for rw in rows:
+        rw["md_stage_min_est"] = em["base_md_stage_min"] * rw["full_isotherm_atom_steps"] / md_ref_steps if em else None
+        b = [x for x in rows if x["cell"] == base_name and x["T"] == rw["T"]]
+        if not em or not b:
+            continue
+        for q, key in (("T", "E_J_per_kg"), ("K", "K_Pa")):
+            f = rw["noiseS_" + key] / b[0]["noise_" + key]
+            rw["noise_factor_" + q] = f
+            for stat in ("mean", "max"):
+                d, r_ = em[q][stat + "_denoised_pct"], em[q][stat + "_raw_pct"]
+                rw["expected_test_%s_%s_pct" % (q, stat)] = math.sqrt(d * d + f * f * (r_ * r_ - d * d))
     # ---- write csv
     keys = []
     for rw in rows:
@@ -498,18 +523,22 @@ def cmd_analyze(a):
     L.append("## Noise along the isotherm and cost")
     L.append("")
     L.append("noise: RMS residual about the local quadratic over 21 blocks (50-step blocks; in brackets blocks merged to "
-             "1e-3 strain each, the same density spacing at every rate). Time: the md stage's own wall time of the "
+             "the base preset's density spacing, i.e. %d-step blocks x (base rate / rate), at 2e10 1/s its own 50-step blocks)." % base["block_steps"] + " Time: the md stage's own wall time of the "
              "isotherm (both branches, this sweep's strain range), and an estimate for a full preset isotherm "
              "(compression to 100 GPa, tension to cavitation) scaled by atom-steps.")
     L.append("")
     L.append("| atoms | rate 1/s | T K | blocks | wall s (this range) | atom-steps | full isotherm est. atom-steps | "
-             "noise E J/kg | noise P MPa | noise K GPa |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|")
+             "md stage est. min | noise E J/kg | noise P MPa | noise K GPa | expected test T mean / max % | K mean / max % |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    fmt = lambda v, f: "-" if v is None else f % v
     for rw in rows:
-        L.append("| %d | %.3g%s | %d | %d | %.0f | %.2e | %.2e | %.0f (%.0f) | %.1f (%.1f) | %.2f |" % (
-            rw["natoms"], rw["rate"], " (short)" if rw["short"] else "", rw["T"], rw["blocks"], rw["wall_s"],
-            rw["atom_steps"], rw["full_isotherm_atom_steps"], rw["noise_E_J_per_kg"], rw["noise1e-3_E_J_per_kg"],
-            rw["noise_P_Pa"] / 1e6, rw["noise1e-3_P_Pa"] / 1e6, rw["noise_K_Pa"] / 1e9))
+        L.append("| %d | %.3g%s | %d | %d | %.0f | %.2e | %.2e | %s | %.0f (%.0f) | %.1f (%.1f) | %.2f (%.2f) | %s / %s | %s / %s |" % (
+            rw["natoms"], rw["rate"], (" (short)" if rw["short"] else "") + (" (compression only)" if rw["compression_only"] else ""),
+            rw["T"], rw["blocks"], rw["wall_s"], rw["atom_steps"], rw["full_isotherm_atom_steps"], fmt(rw.get("md_stage_min_est"), "%.0f"),
+            rw["noise_E_J_per_kg"], rw["noiseS_E_J_per_kg"], rw["noise_P_Pa"] / 1e6, rw["noiseS_P_Pa"] / 1e6,
+            rw["noise_K_Pa"] / 1e9, rw["noiseS_K_Pa"] / 1e9,
+            fmt(rw.get("expected_test_T_mean_pct"), "%.3f"), fmt(rw.get("expected_test_T_max_pct"), "%.2f"),
+            fmt(rw.get("expected_test_K_mean_pct"), "%.3f"), fmt(rw.get("expected_test_K_max_pct"), "%.2f")))
     L.append("")
     L.append("## Bias against the reference (ramp's smooth curve minus reference; +- the combined standard error)")
     L.append("")
@@ -543,13 +572,15 @@ def cmd_analyze(a):
                 sel = [rw for rw in rows if rw["T"] == T and rw["rate"] == rate]
                 if not sel:
                     continue
-                x = [rw["full_isotherm_atom_steps"] for rw in sel]
-                for a_, q, s in ((ax[0], "noise_E_J_per_kg", 1), (ax[1], "noise1e-3_E_J_per_kg", 1), (ax[2], "noise_P_Pa", 1e6)):
+                x = [rw["md_stage_min_est"] or rw["full_isotherm_atom_steps"] for rw in sel]
+                for a_, q, s in ((ax[0], "noise_E_J_per_kg", 1), (ax[1], "noiseS_E_J_per_kg", 1), (ax[2], "noise_P_Pa", 1e6)):
                     a_.loglog(x, [rw[q] / s for rw in sel], mk + "-", color=col, label="%d K, %.2g 1/s" % (T, rate))
                     for rw, xx in zip(sel, x):
                         a_.annotate(str(rw["natoms"]), (xx, rw[q] / s), fontsize=7)
-        for a_, t in zip(ax, ("E noise, 50-step blocks (J/kg)", "E noise, 1e-3-strain blocks (J/kg)", "P noise, 50-step blocks (MPa)")):
-            a_.set_xlabel("atom-steps of a full preset isotherm (cost)")
+        for a_, t in zip(ax, ("E noise, 50-step blocks (J/kg)", "E noise, blocks at the default's density spacing (J/kg)", "P noise, 50-step blocks (MPa)")):
+            a_.set_xlabel("md stage of a full preset, estimated minutes on 2 idle cores" if cfg.get("test_error_model")
+                          else "atom-steps of a full preset isotherm")
+            a_.set_xscale("log")
             a_.set_title(t, fontsize=10)
             a_.grid(True, which="both", alpha=0.3)
         ax[0].legend(fontsize=7)
