@@ -16,3 +16,10 @@ add_test(NAME pipelines_refuse_hostile_shot_names
   COMMAND make -n -C ${CMAKE_SOURCE_DIR}/pipelines PRESET=quick TABLE=${CMAKE_CURRENT_SOURCE_DIR}/data/hostile_table_a1.csv all)
 set_tests_properties(pipelines_refuse_hostile_shot_names PROPERTIES LABELS pipelines
   PASS_REGULAR_EXPRESSION "column velocity_m_s: expected plain decimal numbers")
+
+# md-cost (issue 13 item 5): its reductions against exact cases, and the target's recipe (dry run).
+add_test(NAME pipelines_md_cost_reductions COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_md_cost.py)
+set_tests_properties(pipelines_md_cost_reductions PROPERTIES LABELS pipelines)
+add_test(NAME pipelines_md_cost_target
+  COMMAND make -n -C ${CMAKE_SOURCE_DIR}/pipelines RUN=${CMAKE_BINARY_DIR}/md-cost-dry BIN=${CMAKE_BINARY_DIR}/bin md-cost)
+set_tests_properties(pipelines_md_cost_target PROPERTIES LABELS pipelines PASS_REGULAR_EXPRESSION "md_cost.py run --config")
