@@ -365,6 +365,8 @@ def read_isotherm(parts, T, fit_points, merge=1):
     have = [br[b] for b in ("tension", "compression") if br[b] is not None]
     iso = {k: np.concatenate(([br["tension"][k][::-1]] if br["tension"] else []) + [br["compression"][k]])
            for k in ("rho", "E", "P")}
+    iso["is_compression"] = np.concatenate(([np.zeros(len(br["tension"]["P"]), bool)] if br["tension"] else []) +
+                                           [np.ones(len(br["compression"]["P"]), bool)])
     iso["K"] = bulk_modulus_ls(iso["rho"], iso["P"], fit_points)
     iso["wall_s"] = sum(d["wall_s"] for d in have)
     iso["atom_steps"] = sum(d["atom_steps"] for d in have)
@@ -448,6 +450,9 @@ def cmd_analyze(a):
                        cell_wall_s=info.get("wall_s"), cell_cpu_s=info.get("cpu_s"),
                        full_isotherm_atom_steps=4 * c["repeat"] ** 3 * full_preset_steps(base, c["strain_rate_per_s"]),
                        rho_min=float(iso["rho"].min()), rho_max=float(iso["rho"].max()))
+            # a range every cell has, also the short ones: the compression branch from 0 to 25 GPa
+            sel = iso["is_compression"] & (iso["P"] >= 0) & (iso["P"] <= 25e9)
+            row["noise_E_J_per_kg_comp0_25GPa"] = fit_noise(iso["rho"][sel], iso["E"][sel])
             for q in ("E_J_per_kg", "P_Pa", "K_Pa"):
                 key = {"E_J_per_kg": "E", "P_Pa": "P", "K_Pa": "K"}[q]
                 row["noise_" + q] = fit_noise(iso["rho"], iso[key])
@@ -528,14 +533,14 @@ def cmd_analyze(a):
              "(compression to 100 GPa, tension to cavitation) scaled by atom-steps.")
     L.append("")
     L.append("| atoms | rate 1/s | T K | blocks | wall s (this range) | atom-steps | full isotherm est. atom-steps | "
-             "md stage est. min | noise E J/kg | noise P MPa | noise K GPa | expected test T mean / max % | K mean / max % |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+             "md stage est. min | noise E J/kg | E, compression 0-25 GPa | noise P MPa | noise K GPa | expected test T mean / max % | K mean / max % |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     fmt = lambda v, f: "-" if v is None else f % v
     for rw in rows:
-        L.append("| %d | %.3g%s | %d | %d | %.0f | %.2e | %.2e | %s | %.0f (%.0f) | %.1f (%.1f) | %.2f (%.2f) | %s / %s | %s / %s |" % (
+        L.append("| %d | %.3g%s | %d | %d | %.0f | %.2e | %.2e | %s | %.0f (%.0f) | %.0f | %.1f (%.1f) | %.2f (%.2f) | %s / %s | %s / %s |" % (
             rw["natoms"], rw["rate"], (" (short)" if rw["short"] else "") + (" (compression only)" if rw["compression_only"] else ""),
             rw["T"], rw["blocks"], rw["wall_s"], rw["atom_steps"], rw["full_isotherm_atom_steps"], fmt(rw.get("md_stage_min_est"), "%.0f"),
-            rw["noise_E_J_per_kg"], rw["noiseS_E_J_per_kg"], rw["noise_P_Pa"] / 1e6, rw["noiseS_P_Pa"] / 1e6,
+            rw["noise_E_J_per_kg"], rw["noiseS_E_J_per_kg"], rw["noise_E_J_per_kg_comp0_25GPa"], rw["noise_P_Pa"] / 1e6, rw["noiseS_P_Pa"] / 1e6,
             rw["noise_K_Pa"] / 1e9, rw["noiseS_K_Pa"] / 1e9,
             fmt(rw.get("expected_test_T_mean_pct"), "%.3f"), fmt(rw.get("expected_test_T_max_pct"), "%.2f"),
             fmt(rw.get("expected_test_K_mean_pct"), "%.3f"), fmt(rw.get("expected_test_K_max_pct"), "%.2f")))
