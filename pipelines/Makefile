@@ -11,6 +11,7 @@
 #   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
 #   make -C pipelines reproduce               # the article's own model column of Table A1 (an hour or more)
 #   make -C pipelines weak-scaling            # sph-weak on 1 to 8 ranks, fixed particles per rank (minutes)
+#   make -C pipelines md-cost                 # md error against run time: atom counts x strain rates (hours)
 #   make -C pipelines clean-report | clean-all
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
@@ -78,7 +79,7 @@ SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify weak-scaling report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify weak-scaling md-cost report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -200,6 +201,21 @@ weak-scaling: $(BIN)/sph-weak $(WEAK_SCENE)
 	  OMP_NUM_THREADS=1 $(WEAK_MPIRUN) $$r $(BIN)/sph-weak --scene $(WEAK_SCENE) --per-rank $(WEAK_PER_RANK) \
 	    --steps $(WEAK_STEPS) --record $(RUN)/weak-scaling/weak.md || { echo "== weak-scaling FAILED on $$r ranks"; exit 1; }; \
 	done
+
+# md error against run time (not part of `all`: hours on 2 cores): the md stage's 300/700 K isotherms at the
+# atom counts and strain rates of MD_COST_CONFIG against fixed-volume NVT reference runs (LAMMPS's lmp),
+# resumable, at most MD_COST_JOBS processes at nice 19 (pipelines/scripts/md_cost.py;
+# bench/results/md_cost/).
+MD_COST_CONFIG ?= $(ROOT)/pipelines/data/md_cost.json
+MD_COST_JOBS ?= 2
+md-cost: $(RUN)/md_cost/md_cost.md
+$(RUN)/md_cost/md_cost.md: $(MD_COST_CONFIG) $(BIN)/md-isotherms $(ROOT)/pipelines/scripts/md_cost.py
+	@mkdir -p $(@D)
+	@echo "== md-cost: $(MD_COST_CONFIG) -> $(@D) (log: $(@D)/sweep.log)"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/md_cost.py run --config $(MD_COST_CONFIG) --bin $(BIN) --out $(@D) \
+	  --jobs $(MD_COST_JOBS) 2>&1 | tee -a $(@D)/sweep.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== md-cost FAILED: see $(@D)/sweep.log"; exit 1; }
+	@$(PYTHON) $(ROOT)/pipelines/scripts/md_cost.py analyze --config $(MD_COST_CONFIG) --out $(@D)
 
 report: $(CHECK) $(SHOTS) $(CAL)
 	@mkdir -p $(RUN)/report
