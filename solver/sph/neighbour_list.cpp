@@ -92,55 +92,49 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
       for (std::uint64_t word = bits[w]; word; word &= word - 1)
         *o++ = base + static_cast<std::uint32_t>(64 * w + static_cast<unsigned>(std::countr_zero(word)));
   };
-  // one search per particle into a per-thread buffer, then copied into place: each thread's
-  // static chunk is one contiguous range of particles
-  offset_.assign(n + 1, 0);  // particles other ranks own get empty lists
-#pragma omp parallel
+  // One search per particle into a per-thread buffer, sorted, and turned into windows at once:
+  // greedy over the sorted list, each window starting at the first neighbour not yet covered. The
+  // sorted lists are transient (only the windows are kept); each thread's static chunk is one
+  // contiguous range of particles, so its windows are copied into place in one piece.
+  window_offset_.assign(n + 1, 0);  // particles other ranks own get empty lists
+  std::size_t pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
   {
-    std::vector<std::uint32_t> mine;
+    std::vector<std::uint32_t> list, firsts;
+    std::vector<std::uint8_t> masks;
     std::vector<std::uint64_t> bits;
     std::size_t my_first = n;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = p.first; i < p.last; ++i) {
       if (my_first == n) my_first = i;
-      const std::size_t start = mine.size();
-      visit(i, mine);
-      sort_list(mine.data() + start, mine.data() + mine.size(), bits);
-      offset_[i + 1] = static_cast<std::uint32_t>(mine.size() - start);
+      list.clear();
+      visit(i, list);
+      sort_list(list.data(), list.data() + list.size(), bits);
+      pairs += list.size();
+      const std::size_t before = firsts.size();
+      const std::size_t e = list.size();
+      for (std::size_t k = 0; k < e;) {
+        const std::uint32_t j0 = list[k];
+        std::uint8_t mask = 0;
+        for (; k < e && list[k] < j0 + kWindow; ++k) mask = static_cast<std::uint8_t>(mask | (1u << (list[k] - j0)));
+        firsts.push_back(j0);
+        masks.push_back(mask);
+      }
+      window_offset_[i + 1] = static_cast<std::uint32_t>(firsts.size() - before);
     }
 #pragma omp barrier
 #pragma omp single
     {
-      for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-      index_.resize(offset_[n]);
+      for (std::size_t i = 0; i < n; ++i) window_offset_[i + 1] += window_offset_[i];
+      window_first_.resize(window_offset_[n]);
+      window_mask_.resize(window_offset_[n]);
     }
-    if (my_first != n) std::copy(mine.begin(), mine.end(), index_.begin() + offset_[my_first]);
-  }
-  // windows: greedy over the sorted list, each window starting at the first neighbour not yet covered
-  auto for_windows = [&](std::size_t i, auto&& emit) {
-    const std::uint32_t e = offset_[i + 1];
-    for (std::uint32_t k = offset_[i]; k < e;) {
-      const std::uint32_t j0 = index_[k];
-      std::uint8_t mask = 0;
-      for (; k < e && index_[k] < j0 + kWindow; ++k) mask = static_cast<std::uint8_t>(mask | (1u << (index_[k] - j0)));
-      emit(j0, mask);
+    if (my_first != n) {
+      std::copy(firsts.begin(), firsts.end(), window_first_.begin() + window_offset_[my_first]);
+      std::copy(masks.begin(), masks.end(), window_mask_.begin() + window_offset_[my_first]);
     }
-  };
-  window_offset_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = p.first; i < p.last; ++i) {
-    std::uint32_t count = 0;
-    for_windows(i, [&](std::uint32_t, std::uint8_t) { ++count; });
-    window_offset_[i + 1] = count;
   }
-  for (std::size_t i = 0; i < n; ++i) window_offset_[i + 1] += window_offset_[i];
-  window_first_.resize(window_offset_[n]);
-  window_mask_.resize(window_offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = p.first; i < p.last; ++i) {
-    std::uint32_t w = window_offset_[i];
-    for_windows(i, [&](std::uint32_t j0, std::uint8_t mask) { window_first_[w] = j0, window_mask_[w++] = mask; });
-  }
+  pairs_ = pairs;
   x_at_build_ = std::move(x_copy);
   ++builds_;
 }
@@ -172,6 +166,14 @@ bool NeighbourList::moved(const Particles& p, const double c[3]) const {
     if (dx * dx + dy * dy + dz * dz > lim2) moved = true;
   }
   return moved;
+}
+
+std::vector<std::uint32_t> NeighbourList::neighbours(std::size_t i) const {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t w = window_begin(i); w < window_end(i); ++w)
+    for (int l = 0; l < kWindow; ++l)
+      if ((window_mask_[w] >> l) & 1) out.push_back(window_first_[w] + static_cast<std::uint32_t>(l));
+  return out;
 }
 
 bool NeighbourList::update(const Particles& p) {

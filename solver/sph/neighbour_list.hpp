@@ -15,8 +15,9 @@ namespace annsph::sph {
 
 class NeighbourList {
  public:
-  // The same lists as windows of kWindow consecutive indices (first index, lane mask), the form
-  // the vectorised pair sums read (sph/rates.cpp): the rod is built row by row, so a particle's
+  // The lists are stored as windows of kWindow consecutive indices (first index, lane mask) only,
+  // the form the vectorised pair sums read (sph/rates.cpp), at about a third of the bytes of a list
+  // of pair indices: the rod is built row by row, so a particle's
   // neighbours are mostly short runs of consecutive indices and a window loads them contiguously
   // instead of gathering them one by one. Bit l of a mask: index first + l is a neighbour.
   static constexpr int kWindow = 4;
@@ -54,27 +55,25 @@ class NeighbourList {
   // True if an owned particle moved more than skin/2 relative to the mean displacement c (m).
   bool moved(const Particles& p, const double c[3]) const;
   bool built_for(const Particles& p) const { return x_at_build_[0].size() == p.n; }
-  std::uint32_t begin(std::size_t i) const { return offset_[i]; }
-  std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
-  std::uint32_t operator[](std::uint32_t k) const { return index_[k]; }
-  const std::uint32_t* data() const { return index_.data(); }
-  std::size_t pairs() const { return index_.size(); }
+  // i's neighbours in ascending order, unpacked from its windows (for tests and tools: the pair
+  // sums read the windows)
+  std::vector<std::uint32_t> neighbours(std::size_t i) const;
+  std::size_t pairs() const { return pairs_; }  // listed (i, j), both directions
   std::uint32_t window_begin(std::size_t i) const { return window_offset_[i]; }
   std::uint32_t window_end(std::size_t i) const { return window_offset_[i + 1]; }
   const std::uint32_t* window_first() const { return window_first_.data(); }
   const std::uint8_t* window_mask() const { return window_mask_.data(); }
   std::size_t windows() const { return window_first_.size(); }
   long builds() const { return builds_; }
-  // bytes held by the lists (pair indices, windows, offsets; not the build positions)
+  // bytes held by the lists (windows and their offsets; not the build positions)
   std::size_t list_bytes() const {
-    return 4 * (offset_.capacity() + index_.capacity() + window_offset_.capacity() + window_first_.capacity()) +
-           window_mask_.capacity();
+    return 4 * (window_offset_.capacity() + window_first_.capacity()) + window_mask_.capacity();
   }
   double skin() const { return skin_; }
 
  private:
   double skin_;
-  std::vector<std::uint32_t> offset_, index_;
+  std::size_t pairs_ = 0;
   std::vector<std::uint32_t> window_offset_, window_first_;
   std::vector<std::uint8_t> window_mask_;
   Vec3Field x_at_build_;

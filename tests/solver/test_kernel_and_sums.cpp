@@ -176,8 +176,7 @@ TEST(SphSums, WindowedPairSumsEqualThePlainSumOverTheList) {
     double worst_a = 0, worst_rho = 0, worst_E = 0, worst_L = 0;
     for (std::size_t i = 0; i < p.n; ++i) {
       double a[3] = {0, 0, 0}, drho = 0, dE = 0, L[9] = {0};
-      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
-        const std::uint32_t j = nl[k];
+      for (const std::uint32_t j : nl.neighbours(i)) {
         double dx[3], dv[3];
         for (int d = 0; d < 3; ++d) dx[d] = p.x[d][i] - p.x[d][j], dv[d] = p.v[d][i] - p.v[d][j];
         const double rr = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
