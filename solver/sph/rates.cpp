@@ -116,19 +116,13 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi - load(VZ);
       const V vx = dvx * dx + dvy * dy + dvz * dz;
       const V rj = load(RHO), inv_rj = load(IR);
-      const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
-      // The three quotients below share one division (the divider is what limits this loop):
-      // 1/q, 1/(r^2 + eps^2) and 1/(rho_a + rho_b) from the reciprocal of their product. q is
-      // replaced by 1 where its quotient is not used (it may be 0 there), and every factor is
-      // positive and of moderate size, so the product neither overflows nor underflows.
-      const V qd = simd::select(q > 1, q, V(1)), a = r2 + eps2, b = ri + rj, ab = a * b;
-      const V rec = 1 / (qd * ab), rec_ab = rec * qd;
       // (31), the cubic spline's f
-      const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 * (rec * ab), 3 * q - 4));
+      const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
+      const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 / q, 3 * q - 4));
       const V f = fs * shape;
       // (34), (35): approaching pairs only
-      const V theta = simd::select(vx >= 0, V(0), -h * vx * (rec_ab * b));
-      const V Theta = theta * (ci + load(CC) + 4 * theta) * (rec_ab * a);
+      const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
+      const V Theta = theta * (ci + load(CC) + 4 * theta) / (ri + rj);
       const V inv = inv_ri * inv_rj;
       const V mf = m * f;
       if constexpr (Force) {
