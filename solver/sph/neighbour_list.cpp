@@ -4,11 +4,14 @@
 #include <bit>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace annsph::sph {
 
 void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   const std::size_t n = p.n;
+  if (n >= std::size_t{1} << (32 - kWindow))
+    throw std::runtime_error("neighbour search: " + std::to_string(n) + " particles stored on one rank, more than a window word indexes");
   Vec3Field x_copy = x;  // x may be our own x_at_build_
   const double rc = 2 * p.h + skin_, rc2 = rc * rc;
   // candidates: the owned block, then the halo (other ranks' particles; stale values elsewhere)
@@ -100,8 +103,7 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   std::size_t pairs = 0;
 #pragma omp parallel reduction(+ : pairs)
   {
-    std::vector<std::uint32_t> list, firsts;
-    std::vector<std::uint8_t> masks;
+    std::vector<std::uint32_t> list, words;
     std::vector<std::uint64_t> bits;
     std::size_t my_first = n;
 #pragma omp for schedule(static) nowait
@@ -111,28 +113,23 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
       visit(i, list);
       sort_list(list.data(), list.data() + list.size(), bits);
       pairs += list.size();
-      const std::size_t before = firsts.size();
+      const std::size_t before = words.size();
       const std::size_t e = list.size();
       for (std::size_t k = 0; k < e;) {
         const std::uint32_t j0 = list[k];
-        std::uint8_t mask = 0;
-        for (; k < e && list[k] < j0 + kWindow; ++k) mask = static_cast<std::uint8_t>(mask | (1u << (list[k] - j0)));
-        firsts.push_back(j0);
-        masks.push_back(mask);
+        std::uint32_t mask = 0;
+        for (; k < e && list[k] < j0 + kWindow; ++k) mask |= 1u << (list[k] - j0);
+        words.push_back(j0 << kWindow | mask);
       }
-      window_offset_[i + 1] = static_cast<std::uint32_t>(firsts.size() - before);
+      window_offset_[i + 1] = static_cast<std::uint32_t>(words.size() - before);
     }
 #pragma omp barrier
 #pragma omp single
     {
       for (std::size_t i = 0; i < n; ++i) window_offset_[i + 1] += window_offset_[i];
-      window_first_.resize(window_offset_[n]);
-      window_mask_.resize(window_offset_[n]);
+      window_.resize(window_offset_[n]);
     }
-    if (my_first != n) {
-      std::copy(firsts.begin(), firsts.end(), window_first_.begin() + window_offset_[my_first]);
-      std::copy(masks.begin(), masks.end(), window_mask_.begin() + window_offset_[my_first]);
-    }
+    if (my_first != n) std::copy(words.begin(), words.end(), window_.begin() + window_offset_[my_first]);
   }
   pairs_ = pairs;
   x_at_build_ = std::move(x_copy);
@@ -172,7 +169,7 @@ std::vector<std::uint32_t> NeighbourList::neighbours(std::size_t i) const {
   std::vector<std::uint32_t> out;
   for (std::uint32_t w = window_begin(i); w < window_end(i); ++w)
     for (int l = 0; l < kWindow; ++l)
-      if ((window_mask_[w] >> l) & 1) out.push_back(window_first_[w] + static_cast<std::uint32_t>(l));
+      if ((window_mask(window_[w]) >> l) & 1) out.push_back(window_first(window_[w]) + static_cast<std::uint32_t>(l));
   return out;
 }
 

@@ -15,11 +15,12 @@ namespace annsph::sph {
 
 class NeighbourList {
  public:
-  // The lists are stored as windows of kWindow consecutive indices (first index, lane mask) only,
-  // the form the vectorised pair sums read (sph/rates.cpp), at about a third of the bytes of a list
-  // of pair indices: the rod is built row by row, so a particle's
-  // neighbours are mostly short runs of consecutive indices and a window loads them contiguously
-  // instead of gathering them one by one. Bit l of a mask: index first + l is a neighbour.
+  // The lists are stored only as windows of kWindow consecutive indices, the form the vectorised
+  // pair sums read (sph/rates.cpp): the rod is built row by row, so a particle's neighbours are
+  // mostly short runs of consecutive indices and a window loads them contiguously instead of
+  // gathering them one by one. A window is one word, (first index << kWindow) | lane mask; bit l
+  // of the mask: index first + l is a neighbour. A rank's local indices are therefore below
+  // 2^(32 - kWindow) (build_at refuses more).
   static constexpr int kWindow = 4;
 
   explicit NeighbourList(double skin) : skin_(skin) {}
@@ -61,21 +62,21 @@ class NeighbourList {
   std::size_t pairs() const { return pairs_; }  // listed (i, j), both directions
   std::uint32_t window_begin(std::size_t i) const { return window_offset_[i]; }
   std::uint32_t window_end(std::size_t i) const { return window_offset_[i + 1]; }
-  const std::uint32_t* window_first() const { return window_first_.data(); }
-  const std::uint8_t* window_mask() const { return window_mask_.data(); }
-  std::size_t windows() const { return window_first_.size(); }
+  const std::uint32_t* window_words() const { return window_.data(); }
+  static std::uint32_t window_first(std::uint32_t word) { return word >> kWindow; }
+  static unsigned window_mask(std::uint32_t word) { return word & ((1u << kWindow) - 1); }
+  std::size_t windows() const { return window_.size(); }
   long builds() const { return builds_; }
   // bytes held by the lists (windows and their offsets; not the build positions)
   std::size_t list_bytes() const {
-    return 4 * (window_offset_.capacity() + window_first_.capacity()) + window_mask_.capacity();
+    return 4 * (window_offset_.capacity() + window_.capacity());
   }
   double skin() const { return skin_; }
 
  private:
   double skin_;
   std::size_t pairs_ = 0;
-  std::vector<std::uint32_t> window_offset_, window_first_;
-  std::vector<std::uint8_t> window_mask_;
+  std::vector<std::uint32_t> window_offset_, window_;
   Vec3Field x_at_build_;
   long builds_ = 0;
 };

@@ -91,8 +91,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   const double *const RHO = pd[F::rho], *const PP = pd[F::P], *const CC = pd[F::c], *const IR = pd[F::inv_rho];
   const double* TT[NT];
   for (int q = 0; q < NT; ++q) TT[q] = pd[F::T0 + q];
-  const std::uint32_t* wfirst = nl.window_first();
-  const std::uint8_t* wmask = nl.window_mask();
+  const std::uint32_t* words = nl.window_words();
   // lane_on[mask]: 1 in the lanes whose bit is set in a window's mask, 0 elsewhere
   V lane_on[1 << W];
   for (int b = 0; b < (1 << W); ++b) lane_on[b] = V([b](auto l) { return (b >> l) & 1 ? 1.0 : 0.0; });
@@ -107,9 +106,9 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     V G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
     const std::uint32_t wb = nl.window_begin(i), we = nl.window_end(i);
     for (std::uint32_t w = wb; w < we; ++w) {
-      const std::uint32_t j = wfirst[w];
+      const std::uint32_t j = NeighbourList::window_first(words[w]);
       const auto load = [j](const double* f) { return simd::load<W>(f + j); };
-      const M listed = lane_on[wmask[w]] != 0;
+      const M listed = lane_on[NeighbourList::window_mask(words[w])] != 0;
       const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
       // lanes that are not neighbours (the particle itself, say) get f = 0
       const V r2 = simd::select(!listed, V(4 * rmax2), dx * dx + dy * dy + dz * dz);
