@@ -9,7 +9,8 @@
 #   make -C pipelines solver-study            # error against run time of the solver (hours)
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
 #   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
-#   make -C pipelines reproduce               # the article's own model column of Table A1 (an hour or more)
+#   make -C pipelines verify-face             # the j2 bar's footprint radius under variants (viscosity, anvil), in h
+#   make -C pipelines reproduce               # the article's own model column of Table A1 (hours), and the profiles D(z)
 #   make -C pipelines clean-report | clean-all
 #
 # PRESET picks md/presets/$(PRESET).json and trainer/presets/$(PRESET).json.
@@ -77,7 +78,7 @@ SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
 
-.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce verify report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce profiles verify verify-face report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -169,20 +170,44 @@ $(RUN)/verify/verify.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.j
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacings $(VERIFY_SPACINGS) --jobs $(NPROC) 2>&1 | tee $(@D)/verify.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== verify FAILED: see $(@D)/verify.log"; exit 1; }
 
+# Why the j2 bar's footprint radius does not converge: the bar under variants of the artificial viscosity and
+# the anvil, at each spacing, with where the face's outermost particles come from (not part of `all`). The
+# unchanged bar is verify's own run (shared when RUN is the same).
+VERIFY_FACE_SPACINGS ?= 8e-4,5.7e-4,4e-4
+VERIFY_FACE_VARIANTS ?= av_half:artificial_viscosity.alpha=0.5;artificial_viscosity.beta=1 \
+  av_double:artificial_viscosity.alpha=2;artificial_viscosity.beta=4 stick:anvil.friction="stick"
+verify-face: $(RUN)/verify/face.md
+$(RUN)/verify/face.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.json $(ROOT)/pipelines/scripts/verify_face.py
+	@mkdir -p $(@D)
+	@echo "== verify-face: j2 bar at h = $(VERIFY_FACE_SPACINGS) m (log: $(@D)/face.log)"
+	@$(PYTHON) $(ROOT)/pipelines/scripts/verify_face.py --template $(ROOT)/solver/scenes/j2_copper_227.json \
+	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacings $(VERIFY_FACE_SPACINGS) --jobs $(NPROC) \
+	  $(foreach v,$(VERIFY_FACE_VARIANTS),--variant '$(v)') 2>&1 | tee $(@D)/face.log; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "== verify-face FAILED: see $(@D)/face.log"; exit 1; }
+
 # The article's reading at its resolution against its own model column, over orientation seeds (not part
 # of `all`: 27 runs at h = 0.4 mm, an hour or more on 2 cores). REPRO_VARIANTS adds readings to compare,
 # e.g. REPRO_VARIANTS="per_system:material.dislocation.rhoI0_per_system=true".
 REPRO_SEEDS ?= 1,2,3
 REPRO_VARIANTS ?=
+# earlier reproduce.csv files whose rows stand in for runs not on disk (reproduce.py --import-csv)
+REPRO_IMPORT ?=
 REPRO_TEMPLATE ?= $(ROOT)/solver/scenes/article/taylor_article.json
-reproduce: $(RUN)/reproduce/reproduce.md
+reproduce: $(RUN)/reproduce/reproduce.md $(RUN)/reproduce/profiles.md
+profiles: $(RUN)/reproduce/profiles.md
 $(RUN)/reproduce/reproduce.md: $(STUDY_EOS) $(TABLE) $(REPRO_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/reproduce.py
 	@mkdir -p $(@D)
 	@echo "== reproduce: seeds $(REPRO_SEEDS) (log: $(@D)/reproduce.log)"
 	@$(PYTHON) $(ROOT)/pipelines/scripts/reproduce.py --table $(TABLE) --template $(REPRO_TEMPLATE) --eos $(STUDY_EOS) \
-	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --seeds $(REPRO_SEEDS) --jobs $(NPROC) \
+	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --seeds $(REPRO_SEEDS) --jobs $(NPROC) $(foreach f,$(REPRO_IMPORT),--import-csv $(f)) \
 	  $(if $(REPRO_VARIANTS),--variant article $(foreach v,$(REPRO_VARIANTS),--variant '$(v)')) 2>&1 | tee $(@D)/reproduce.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== reproduce FAILED: see $(@D)/reproduce.log"; exit 1; }
+
+# The model's final profiles D(z) against the experiment's Df and Lf, and the other predictions (time to rest,
+# peak strain rate at the face, plastic zone), from the reproduce runs.
+$(RUN)/reproduce/profiles.md: $(RUN)/reproduce/reproduce.md $(TABLE) $(ROOT)/pipelines/scripts/profiles.py
+	@$(PYTHON) $(ROOT)/pipelines/scripts/profiles.py --table $(TABLE) --runs $(@D) --out $(@D) > /dev/null
+	@echo "== profiles: $(@D)/profiles.{md,png}"
 
 report: $(CHECK) $(SHOTS) $(CAL)
 	@mkdir -p $(RUN)/report

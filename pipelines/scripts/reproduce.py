@@ -37,8 +37,17 @@ def main():
     ap.add_argument("--variant", action="append", default=[],
                     help="NAME:KEY=JSON;KEY=JSON, e.g. per_system:material.dislocation.rhoI0_per_system=true "
                          "(default: one variant, the template as it is)")
+    ap.add_argument("--import-csv", dest="import_csv", action="append", default=[],
+                    help="an earlier reproduce.csv: its rows stand in for runs of the same variant, shot and seed "
+                         "that have no summary here (they are counted as done and not run; the caller vouches "
+                         "that they ran the same scene)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
+    imported = {}
+    for path in a.import_csv:
+        with open(path) as f:
+            for t in csv.DictReader(l for l in f if not l.startswith("#")):
+                imported[(t["variant"], t["velocity_m_s"], int(t["seed"]))] = t
     variants = [parse_variant(v) for v in a.variant] or [("article", [])]
     seeds = [int(s) for s in a.seeds.split(",") if s]
     rows = table_rows(a.table)
@@ -62,12 +71,25 @@ def main():
                     sweep.set_key(s, k, v)
                 s.setdefault("output", {})["progress_every_s"] = 600
                 d = os.path.join(a.out, vname, "v" + r["velocity_m_s"], "seed%d" % seed)
+                if (vname, r["velocity_m_s"], seed) in imported and not os.path.exists(os.path.join(d, "summary.json")):
+                    index.append((vname, r, seed))
+                    runs.append((None, d))
+                    continue
                 p = sweep.write_scene(s, d)
                 runs.append((p, d))
                 index.append((vname, r, seed))
-    results, ok = sweep.run_all(a.sph_taylor, runs, a.jobs)
+    results, ok = sweep.run_all(a.sph_taylor, [(p, d) for p, d in runs if p], a.jobs)
     table = []
     for (p, d), (vname, r, seed) in zip(runs, index):
+        if p is None:  # an imported row
+            t = imported[(vname, r["velocity_m_s"], seed)]
+            table.append({"variant": vname, "velocity_m_s": r["velocity_m_s"], "seed": seed,
+                          "L0_mm": float(r["L0_model_mm"]), "D0_mm": float(r["D0_model_mm"]),
+                          "Lf_article_mm": float(r["Lf_model_mm"]), "Df_article_mm": float(r["Df_model_mm"]),
+                          "Lf_mm": float(t["Lf_mm"]), "Df_centre_mm": float(t["Df_centre_mm"]),
+                          "Df_caliper_mm": float(t["Df_caliper_mm"]), "Df_area_mm": float(t["Df_area_mm"]),
+                          "end_reason": t["end_reason"], "particles": t.get("particles", ""), "wall_s": t.get("wall_s", "")})
+            continue
         s = results[d]
         if s is None:
             continue
@@ -81,6 +103,7 @@ def main():
     if not table:
         print("reproduce: no finished runs", file=sys.stderr)
         return 1
+    os.makedirs(a.out, exist_ok=True)
     tmp = os.path.join(a.out, "reproduce.csv.tmp")
     with open(tmp, "w", newline="") as f:
         f.write("# article reproduction runs (pipelines/scripts/reproduce.py); lengths mm; article = Table A1 model columns\n")
@@ -106,6 +129,7 @@ def write_markdown(table, path):
                 "| v m/s | seeds | Lf article | Lf ours | err Lf | dL err | Df article | Df centre | err | Df caliper | err | Df area | err | eps err (caliper) |",
                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         within, n, errs = 0, 0, {"L": [], "dL": [], "c": [], "k": [], "a": [], "eps": []}
+        spread = {"L": 0.0, "c": 0.0, "k": 0.0, "a": 0.0}  # largest half range over the seeds
         for v in dict.fromkeys(t["velocity_m_s"] for t in rows):
             g = [t for t in rows if t["velocity_m_s"] == v]
             L0, D0, La, Da = g[0]["L0_mm"], g[0]["D0_mm"], g[0]["Lf_article_mm"], g[0]["Df_article_mm"]
@@ -117,6 +141,8 @@ def write_markdown(table, path):
                  "a": (ar - Da) / Da, "eps": ((k / D0 - 1) - (Da / D0 - 1)) / (Da / D0 - 1)}
             for key in errs:
                 errs[key].append(abs(e[key]))
+            for key, x in (("L", Ls), ("c", cs), ("k", ks), ("a", ars)):
+                spread[key] = max(spread[key], x)
             n += 1
             within += abs(e["L"]) <= GOAL_L and abs(e["k"]) <= GOAL_D
             out.append("| %s | %d | %.3f | %.3f +- %.3f | %+.2f %% | %+.1f %% | %.3f | %.3f +- %.3f | %+.2f %% | %.3f +- %.3f | %+.2f %% | %.3f +- %.3f | %+.2f %% | %+.1f %% |" % (
@@ -124,7 +150,9 @@ def write_markdown(table, path):
                 100 * e["a"], 100 * e["eps"]))
         m = {k: 100 * statistics.fmean(v) for k, v in errs.items()}
         out += ["", "Mean |err|: Lf %.2f %%, shortening %.1f %%, Df centre %.2f %%, caliper %.2f %%, area %.2f %%, radial strain (caliper) %.1f %%. "
-                "Shots within the goal (Lf and caliper Df): %d of %d." % (m["L"], m["dL"], m["c"], m["k"], m["a"], m["eps"], within, n), ""]
+                "Shots within the goal (Lf and caliper Df): %d of %d. Largest seed half range: Lf %.3f mm, Df centre %.3f, "
+                "caliper %.3f, area %.3f mm." % (m["L"], m["dL"], m["c"], m["k"], m["a"], m["eps"], within, n, spread["L"],
+                                                spread["c"], spread["k"], spread["a"]), ""]
     tmp = path + ".tmp"
     open(tmp, "w").write("\n".join(out) + "\n")
     os.replace(tmp, path)

@@ -29,7 +29,9 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   std::fill(p_.rho.begin(), p_.rho.end(), init.rho);
   std::fill(p_.E.begin(), p_.E.end(), init.E);
   std::fill(p_.v[2].begin(), p_.v[2].end(), -scene_.impact_velocity);
-  anvil_.z_wall = scene_.spacing / 4;  // particle centres stay half a plane spacing above the anvil
+  p_.av_alpha = scene_.av_alpha, p_.av_beta = scene_.av_beta;
+  anvil_.z_wall = scene_.anvil_standoff * scene_.spacing;  // default h/4: half a plane spacing above the anvil face
+  anvil_.stick = scene_.anvil_stick;
   rates_.resize(p_.n);
   material_->initialise(p_, scene_.orientation_seed);
   stats_.eos_out_of_range += eos_->evaluate(p_);

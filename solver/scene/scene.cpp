@@ -11,7 +11,8 @@ namespace fs = std::filesystem;
 Scene scene_from_json(const nlohmann::json& j, const std::string& name, const std::string& base_dir) {
   const JsonReader r(j, name);
   r.reject_unknown({"description", "rod", "particles", "impact_velocity_m_s", "initial_temperature_K", "material",
-                    "eos", "time", "orientation_seed", "neighbour_skin_fraction", "kernel_normalisation", "velocity_gradient", "output"});
+                    "eos", "time", "orientation_seed", "neighbour_skin_fraction", "kernel_normalisation", "velocity_gradient", "artificial_viscosity", "anvil",
+                    "output"});
   Scene s;
   const JsonReader rod = r.child("rod");
   rod.reject_unknown({"length_m", "diameter_m"});
@@ -51,6 +52,17 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   s.kernel_normalisation = r.one_of("kernel_normalisation", {"lattice", "none"}, "lattice") == "lattice"
                                ? sph::KernelNormalisation::lattice
                                : sph::KernelNormalisation::none;
+  if (auto av = r.optional_child("artificial_viscosity")) {
+    av->reject_unknown({"alpha", "beta"});
+    s.av_alpha = av->in_range("alpha", 0.0, 100.0, s.av_alpha);
+    s.av_beta = av->in_range("beta", 0.0, 100.0, s.av_beta);
+  }
+  if (auto an = r.optional_child("anvil")) {
+    an->reject_unknown({"standoff_h", "friction"});
+    // at most where the lowest lattice plane starts (h/4), so the rod starts on or above the plane
+    s.anvil_standoff = an->in_range("standoff_h", 0.0, 0.25, s.anvil_standoff);
+    s.anvil_stick = an->one_of("friction", {"none", "stick"}, "none") == "stick";
+  }
   if (auto o = r.optional_child("output")) {
     o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "snapshot_formats",
                        "checkpoint_every_s", "progress_every_s"});

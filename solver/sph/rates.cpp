@@ -86,6 +86,8 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   using M = typename V::mask_type;
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
+  // (34) with alpha, beta: alpha (c_a + c_b) + 2 beta theta; alpha = 1, beta = 2 multiply by 1 and 4, both exact
+  const double av_a = p.av_alpha, av_2b = 2 * p.av_beta;
   const double *const X = pd[F::x], *const Y = pd[F::y], *const Z = pd[F::z];
   const double *const VX = pd[F::vx], *const VY = pd[F::vy], *const VZ = pd[F::vz];
   const double *const RHO = pd[F::rho], *const PP = pd[F::P], *const CC = pd[F::c], *const IR = pd[F::inv_rho];
@@ -122,7 +124,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const V f = fs * shape;
       // (34), (35): approaching pairs only
       const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
-      const V Theta = theta * (ci + load(CC) + 4 * theta) / (ri + rj);
+      const V Theta = theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
       const V inv = inv_ri * inv_rj;
       const V mf = m * f;
       if constexpr (Force) {

@@ -5,7 +5,9 @@
 // checkpoint's step), bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -121,6 +123,14 @@ std::vector<Case> documented_keys() {
       {"/velocity_gradient", "corrected"},
       {"/velocity_gradient", "consistent"},
       {"/kernel_normalisation", "none"},
+      {"/artificial_viscosity/alpha", 0.5},
+      {"/artificial_viscosity/beta", 1.0},
+      {"/artificial_viscosity/alpha", -0.5},  // refused
+      {"/artificial_viscosity/gamma", 1.0},   // refused
+      {"/anvil/standoff_h", 0.1},
+      {"/anvil/standoff_h", 0.3},  // refused: the rod would start below the plane
+      {"/anvil/friction", "stick"},
+      {"/anvil/friction", "coulomb"},  // refused
       {"/output/timeseries_every_steps", 5},
       {"/output/snapshot_every_s", 3e-7},
       {"/output/snapshot_fields", json::array({"density", "pressure"})},
@@ -174,4 +184,29 @@ TEST(SceneKeys, OnePoissonRatioReachesEveryModel) {
   EXPECT_THROW(dislocation(j), InputError);  // given twice
   j["material"].erase("poisson");
   EXPECT_EQ(dislocation(j).j2.poisson, 0.32);
+}
+
+// The viscosity coefficients refuse what is not a finite, non-negative number, naming the key; the defaults
+// written out give the same run as the key left out.
+TEST(SceneKeys, ArtificialViscosityIsValidatedAndItsDefaultsAreTheArticles) {
+  for (const double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()})
+    for (const char* key : {"alpha", "beta"}) {
+      json j = base_scene();
+      j["artificial_viscosity"][key] = bad;
+      try {
+        scene::scene_from_json(j, "s.json", ".");
+        ADD_FAILURE() << key << " = " << bad << " accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string("/artificial_viscosity/") + key), std::string::npos) << e.what();
+      }
+    }
+  const scene::Scene d = scene::scene_from_json(base_scene(), "s.json", ".");
+  EXPECT_EQ(d.av_alpha, 1.0);
+  EXPECT_EQ(d.av_beta, 2.0);
+  EXPECT_EQ(d.anvil_standoff, 0.25);
+  EXPECT_FALSE(d.anvil_stick);
+  json explicit_defaults = base_scene();
+  explicit_defaults["artificial_viscosity"] = {{"alpha", 1}, {"beta", 2}};
+  explicit_defaults["anvil"] = {{"standoff_h", 0.25}, {"friction", "none"}};
+  EXPECT_EQ(outputs(explicit_defaults, "av_defaults"), outputs(base_scene(), "av_base"));
 }

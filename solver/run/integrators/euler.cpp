@@ -25,7 +25,7 @@ StepResult euler_step(StepContext& c, double dt, Drift drift) {
   double* const lost = c.rates.anvil_v2.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = p.first; i < p.last; ++i) {
-    const double vz_arrival = p.v[2][i];
+    const double vz_arrival = p.v[2][i], vt2_arrival = p.v[0][i] * p.v[0][i] + p.v[1][i] * p.v[1][i];
     for (int d = 0; d < 3; ++d) {
       const double v_old = p.v[d][i];
       p.v[d][i] += r.dv[d][i] * dt;
@@ -34,7 +34,7 @@ StepResult euler_step(StepContext& c, double dt, Drift drift) {
     p.rho[i] += r.drho[i] * dt;                  // (32)
     p.E[i] += (r.dE[i] + p.wdot_work[i]) * dt;   // (36)
     lost[i] = 0;
-    anvil.land_position(p.x[2][i], p.v[2][i], vz_arrival, lost[i]);
+    anvil.land_position(p.x[2][i], p.v[2][i], vz_arrival, lost[i], p.v[0][i], p.v[1][i], vt2_arrival);
   }
   return out;
 }

@@ -19,10 +19,10 @@ StepResult Leapfrog::advance(StepContext& c, double dt, double dt_prev, long ste
     double* const lost = c.rates.anvil_v2.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = p.first; i < p.last; ++i) {
-      const double vz_arrival = p.v[2][i];
+      const double vz_arrival = p.v[2][i], vt2_arrival = p.v[0][i] * p.v[0][i] + p.v[1][i] * p.v[1][i];
       for (int d = 0; d < 3; ++d) p.v[d][i] += r.dv[d][i] * kick;
       lost[i] = 0;
-      anvil.land_velocity(p.x[2][i], p.v[2][i], vz_arrival, dt, lost[i]);
+      anvil.land_velocity(p.x[2][i], p.v[2][i], vz_arrival, dt, lost[i], p.v[0][i], p.v[1][i], vt2_arrival);
     }
   }
   {
