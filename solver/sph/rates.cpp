@@ -77,7 +77,7 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // particle's windows, so the result does not depend on the thread or rank count. Moment adds the
 // sums of G that a gradient correction needs (6 accumulators the default does without); the mass
 // multiplies the sums of (32) and (37) once, after the loop.
-template <bool Force, bool Kin, bool Moment, int NT>
+template <bool Force, bool Kin, bool Moment, bool CustomAV, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
@@ -86,7 +86,8 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   using M = typename V::mask_type;
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
-  // (34) with alpha, beta: alpha (c_a + c_b) + 2 beta theta; alpha = 1, beta = 2 multiply by 1 and 4, both exact
+  // (34) with alpha, beta (CustomAV): theta (alpha (c_a + c_b) + 2 beta theta) / (rho_a + rho_b); the defaults
+  // (1, 2) run (34)'s own expression in their own instance, which keeps their results bit for bit
   const double av_a = p.av_alpha, av_2b = 2 * p.av_beta;
   const double *const X = pd[F::x], *const Y = pd[F::y], *const Z = pd[F::z];
   const double *const VX = pd[F::vx], *const VY = pd[F::vy], *const VZ = pd[F::vz];
@@ -124,7 +125,10 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const V f = fs * shape;
       // (34), (35): approaching pairs only
       const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
-      const V Theta = theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
+      const V Theta = [&] {
+        if constexpr (CustomAV) return theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
+        else return theta * (ci + load(CC) + 4 * theta) / (ri + rj);
+      }();
       const V inv = inv_ri * inv_rj;
       const V mf = m * f;
       if constexpr (Force) {
@@ -183,12 +187,19 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
 }
 
 
-// The pass with or without the moment sums G, as the correction requires.
+// The pass with or without the moment sums G, as the correction requires, and with the viscosity coefficients
+// of the scene or (34) as printed.
 template <bool Force, bool Kin, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
-  if (Kin && correction != Correction::none) pair_pass<Force, Kin, true>(p, nl, correction, pd, out);
-  else pair_pass<Force, Kin, false>(p, nl, correction, pd, out);
+  const bool custom_av = !(p.av_alpha == 1 && p.av_beta == 2);
+  if (Kin && correction != Correction::none) {
+    if (custom_av) pair_pass<Force, Kin, true, true>(p, nl, correction, pd, out);
+    else pair_pass<Force, Kin, true, false>(p, nl, correction, pd, out);
+  } else {
+    if (custom_av) pair_pass<Force, Kin, false, true>(p, nl, correction, pd, out);
+    else pair_pass<Force, Kin, false, false>(p, nl, correction, pd, out);
+  }
 }
 
 // The forces (and, with Kin, the kinematic sums in the same pass), on the record the correction needs.
