@@ -41,6 +41,8 @@ def main():
                     help="an earlier reproduce.csv: its rows stand in for runs of the same variant, shot and seed "
                          "that have no summary here (they are counted as done and not run; the caller vouches "
                          "that they ran the same scene)")
+    ap.add_argument("--no-run", dest="no_run", action="store_true",
+                    help="run nothing: tabulate the runs that are finished (and the imported rows)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
     imported = {}
@@ -78,7 +80,11 @@ def main():
                 p = sweep.write_scene(s, d)
                 runs.append((p, d))
                 index.append((vname, r, seed))
-    results, ok = sweep.run_all(a.sph_taylor, [(p, d) for p, d in runs if p], a.jobs)
+    if a.no_run:
+        results, ok = {d: (json.load(open(os.path.join(d, "summary.json"))) if sweep.done(p, d) and
+                           os.path.exists(os.path.join(d, "summary.json")) else None) for p, d in runs if p}, True
+    else:
+        results, ok = sweep.run_all(a.sph_taylor, [(p, d) for p, d in runs if p], a.jobs)
     table = []
     for (p, d), (vname, r, seed) in zip(runs, index):
         if p is None:  # an imported row
