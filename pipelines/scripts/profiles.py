@@ -26,9 +26,14 @@ def settle_time(ts_path, L0, Lf):
     with open(ts_path) as f:
         rows = list(csv.DictReader(l for l in f if not l.startswith("#")))
     target = L0 - SETTLED * (L0 - Lf)
+    prev = None
     for r in rows:
-        if float(r["length_m"]) <= target:
-            return float(r["time_s"])
+        t, L = float(r["time_s"]), float(r["length_m"])
+        if L <= target:  # linear between the two samples around the crossing (the series is sampled every few steps)
+            if prev is None or prev[1] == L:
+                return t
+            return prev[0] + (t - prev[0]) * (prev[1] - target) / (prev[1] - L)
+        prev = (t, L)
     return float("nan")
 
 
@@ -91,7 +96,7 @@ def main():
     md = ["# Model profiles and further predictions", "",
           "Runs: `%s/%s` (reproduce.py). Per shot, mean +- half range over the seeds. t_rest: when the kinetic "
           "energy falls below the scene's stop fraction (summary stop_time_s); t_%d: when the length has gone %d %% "
-          "of its final shortening (timeseries); peak rate: the largest radial strain rate (L_xx + L_yy)/2 of "
+          "of its final shortening (timeseries, linear between its samples); peak rate: the largest radial strain rate (L_xx + L_yy)/2 of "
           "a face particle over the run (summary); z_plastic: the highest lattice plane whose caliper "
           "diameter exceeds D0 by %.1f %% (profile.csv)." % (a.runs, a.variant, 100 * SETTLED, 100 * SETTLED,
                                                                  100 * PLASTIC_STRAIN), "",
