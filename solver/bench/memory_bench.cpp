@@ -67,13 +67,8 @@ int main(int argc, char** argv) {
     std::printf("rank %d: owned %.0f, halo %.0f, stored %.0f; max RSS %.1f MB (%.1f MB before the scene, %.1f MB after "
                 "initialising); arrays %.1f MB = %.0f B per stored particle\n",
                 r, v[0], v[1], v[2], v[5] / 1e6, v[3] / 1e6, v[4] / 1e6, tracked / 1e6, tracked / v[2]);
-    double pair_list = 0;
-    for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t g = 0; g < groups.size(); ++g)
       std::printf("  %-34s %10.1f MB  %7.1f B/particle\n", groups[g].first.c_str(), v[6 + g] / 1e6, v[6 + g] / v[2]);
-      if (groups[g].first == "neighbour list: pair indices") pair_list = v[6 + g];
-    }
-    std::printf("  %-34s %10.1f MB  %7.1f B/particle\n", "total without the pair indices", (tracked - pair_list) / 1e6,
-                (tracked - pair_list) / v[2]);
   }
   return 0;
 }

@@ -136,8 +136,6 @@ std::vector<std::pair<std::string, std::size_t>> Simulation::storage_bytes() con
   };
   const auto& p = p_;
   const auto& r = rates_;
-  // the list's offsets (particle and window) and windows (first index, mask); the rest is pair indices
-  const std::size_t windows = nl_.pairs() ? 8 * (p.n + 1) + 5 * nl_.windows() : nl_.list_bytes();
   std::size_t mat = 0;
   for (const auto* f : const_cast<material::Material&>(*material_).state()) mat += 8 * f->capacity();
   return {
@@ -148,9 +146,8 @@ std::vector<std::pair<std::string, std::size_t>> Simulation::storage_bytes() con
       {"velocity gradient L", many(r.L)},
       {"gradient correction A", many(r.A)},
       {"pair fields (packed neighbours)", 8 * (r.pair_data.data.capacity() + r.pair_data_full.data.capacity())},
-      // the per-pair indices apart: the vectorised sums read the windows only (sph/neighbour_list.hpp)
-      {"neighbour list: pair indices", nl_.list_bytes() - windows},
-      {"neighbour list: windows, offsets", windows},
+      // the list is its windows (one word each: first index and lane mask) and their offsets only
+      {"neighbour list: windows, offsets", nl_.list_bytes()},
       {"build positions", many(nl_.build_positions())},
       {"material state", mat},
   };
