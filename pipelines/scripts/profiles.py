@@ -7,6 +7,7 @@ Reads --runs/VARIANT/vV/seedS/{summary.json,profile.csv,timeseries.csv}; writes 
 profiles.png, profiles.md, profiles.csv. Lengths mm, times us, strain rates 1/s."""
 import argparse, csv, json, os, statistics, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep
 from make_scenes import table_rows
 
 ESTIMATORS = (("centre", "diameter_centre_radius_m"), ("caliper", "diameter_mean_caliper_m"),
@@ -85,14 +86,9 @@ def main():
         row["Df_caliper_mm"], _ = mean_spread([x["summary"]["final_face_diameter_estimators_mm"]["mean_caliper"] for x in runs])
         row["Lf_exp_mm"], row["Df_exp_mm"] = float(r["Lf_exp_mm"]), float(r["Df_exp_mm"])
         table.append(row)
-    tmp = os.path.join(a.out, "profiles.csv.tmp")
-    with open(tmp, "w", newline="") as f:
-        f.write("# model predictions per shot (pipelines/scripts/profiles.py), mean and half range over seeds; "
-                "times us, rate 1/s, lengths mm\n")
-        w = csv.DictWriter(f, fieldnames=list(table[0]))
-        w.writeheader()
-        w.writerows(table)
-    os.replace(tmp, os.path.join(a.out, "profiles.csv"))
+    sweep.write_csv_atomic(table, os.path.join(a.out, "profiles.csv"),
+                           "model predictions per shot (pipelines/scripts/profiles.py), mean and half range over seeds; "
+                           "times us, rate 1/s, lengths mm")
     md = ["# Model profiles and further predictions", "",
           "Runs: `%s/%s` (reproduce.py). Per shot, mean +- half range over the seeds. t_rest: when the kinetic "
           "energy falls below the scene's stop fraction (summary stop_time_s); t_%d: when the length has gone %d %% "

@@ -110,13 +110,8 @@ def main():
         print("reproduce: no finished runs", file=sys.stderr)
         return 1
     os.makedirs(a.out, exist_ok=True)
-    tmp = os.path.join(a.out, "reproduce.csv.tmp")
-    with open(tmp, "w", newline="") as f:
-        f.write("# article reproduction runs (pipelines/scripts/reproduce.py); lengths mm; article = Table A1 model columns\n")
-        w = csv.DictWriter(f, fieldnames=list(table[0]))
-        w.writeheader()
-        w.writerows(table)
-    os.replace(tmp, os.path.join(a.out, "reproduce.csv"))
+    sweep.write_csv_atomic(table, os.path.join(a.out, "reproduce.csv"),
+                           "article reproduction runs (pipelines/scripts/reproduce.py); lengths mm; article = Table A1 model columns")
     write_markdown(table, os.path.join(a.out, "reproduce.md"))
     print(open(os.path.join(a.out, "reproduce.md")).read())
     return 0 if ok else 1

@@ -4,7 +4,7 @@ ones already done: a run counts as done when its summary.json (or failure.json, 
 stopped with a diagnostic) records the same scene.
 Used by solver_study.py and calibrate.py; a failed run is reported with its command and log and
 makes the sweep fail after the others have finished (their results are kept)."""
-import json, os, subprocess, sys
+import csv, json, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
 
 def done(scene_path, out_dir):
@@ -64,6 +64,16 @@ def write_scene(scene, out_dir):
     if not os.path.exists(p) or json.load(open(p)) != scene:
         write_json_atomic(scene, p)
     return p
+
+def write_csv_atomic(rows, path, comment):
+    """rows (dicts with the same keys) as CSV under a '# comment' line, through a temporary file."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        f.write("# " + comment + "\n")
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, path)
 
 def write_json_atomic(obj, path):
     tmp = path + ".tmp"

@@ -6,7 +6,7 @@ plus variants at one spacing that switch one treatment each (velocity gradient, 
 normalisation, CFL) to see what moves the result. Final length L and footprint radius R = D/2 by
 each face-diameter estimator; Richardson extrapolation from the three finest spacings.
 Writes into --out: verify.csv, verify.md, verify.png. Resumable. Lengths mm."""
-import argparse, csv, json, math, os, sys
+import argparse, json, math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep
 
@@ -81,13 +81,9 @@ def main():
         rows.append(row)
     if not rows:
         return 1
-    tmp = os.path.join(a.out, "verify.csv.tmp")
-    with open(tmp, "w", newline="") as f:
-        f.write("# j2 Taylor bar convergence (pipelines/scripts/verify.py); lengths mm; FEM: L %g-%g, R %g-%g\n" % (FEM_L + FEM_R))
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, os.path.join(a.out, "verify.csv"))
+    sweep.write_csv_atomic(rows, os.path.join(a.out, "verify.csv"),
+                           "j2 Taylor bar convergence (pipelines/scripts/verify.py); lengths mm; FEM: L %g-%g, R %g-%g"
+                           % (FEM_L + FEM_R))
     conv = sorted([r for r in rows if r["run"] == "leapfrog"], key=lambda r: -r["h_mm"])
     mid = lambda rng: 0.5 * (rng[0] + rng[1])
     rel = lambda y, rng: 0.0 if rng[0] <= y <= rng[1] else (y - (rng[0] if y < rng[0] else rng[1])) / mid(rng)

@@ -9,7 +9,7 @@ the face's outermost particles come from (from the final snapshot, final.xyz):
   n_rim    how many lowest-layer particles lie beyond R_inner (the rim ring);
   R_band   the largest radius within h of the lowest particle (the rim lifted off the anvil).
 Writes into --out: face.csv, face.md. Resumable (sweep.py). Lengths mm."""
-import argparse, csv, json, math, os, sys
+import argparse, json, math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep
 from reproduce import parse_variant
@@ -113,13 +113,9 @@ def main():
         rows.append(row)
     if not rows:
         return 1
-    tmp = os.path.join(a.out, "face.csv.tmp")
-    with open(tmp, "w", newline="") as f:
-        f.write("# j2 face study (pipelines/scripts/verify_face.py); lengths mm; FEM: L %g-%g, R %g-%g\n" % (FEM_L + FEM_R))
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, os.path.join(a.out, "face.csv"))
+    sweep.write_csv_atomic(rows, os.path.join(a.out, "face.csv"),
+                           "j2 face study (pipelines/scripts/verify_face.py); lengths mm; FEM: L %g-%g, R %g-%g"
+                           % (FEM_L + FEM_R))
     md = ["# The j2 bar's footprint radius: variants in h", "",
           "Leapfrog step, CFL %g. FEM: L %g-%g mm, R %g-%g mm. R_inner: largest radius in the lowest layer of the "
           "particles that did not start on the rod's outer ring; n_rim: lowest-layer particles beyond it; R_band: "
