@@ -3,24 +3,17 @@
 // resident set size. Units: bytes, particles.
 //   [mpirun -np R] sph-memory --scene SCENE.json [--spacing H_m] [--steps N]
 #include <mpi.h>
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "max_rss.hpp"
 #include "../run/simulation.hpp"
 #include "../scene/scene.hpp"
 
 using namespace annsph;
-
-namespace {
-double max_rss_bytes() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return 1024.0 * static_cast<double>(u.ru_maxrss);  // Linux: kilobytes
-}
-}  // namespace
+using bench::max_rss_bytes;
 
 int main(int argc, char** argv) {
   const parallel::Environment mpi(argc, argv);

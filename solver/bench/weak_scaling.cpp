@@ -9,7 +9,6 @@
 // the times are only scaling figures when every rank has a core of its own.
 #include <mpi.h>
 #include <omp.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -20,19 +19,15 @@
 #include <vector>
 
 #include "annsph/common/provenance.hpp"
+#include "max_rss.hpp"
 #include "../run/simulation.hpp"
 #include "../scene/scene.hpp"
 #include "../sph/rod_geometry.hpp"
 
 using namespace annsph;
+using bench::max_rss_bytes;
 
 namespace {
-double max_rss_bytes() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return 1024.0 * static_cast<double>(u.ru_maxrss);  // Linux: kilobytes
-}
-
 // Length of a rod of whole planes holding about per_rank x ranks particles (an even plane count per
 // rank, so that every slab starts on a plane of the same kind).
 double weak_length(const scene::Scene& sc, double per_rank, int ranks) {
