@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""md error against run time (issue 13 item 5): the md stage's isotherms (md-isotherms, the production
+"""md error against run time: the md stage's isotherms (md-isotherms, the production
 code path) at a few atom counts and strain rates against fixed-volume NVT reference runs (LAMMPS's
 `lmp`, same potential, same canonical estimators: model.md §8), with their wall and CPU time.
 

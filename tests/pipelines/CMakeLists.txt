@@ -17,7 +17,7 @@ add_test(NAME pipelines_refuse_hostile_shot_names
 set_tests_properties(pipelines_refuse_hostile_shot_names PROPERTIES LABELS pipelines
   PASS_REGULAR_EXPRESSION "column velocity_m_s: expected plain decimal numbers")
 
-# md-cost (issue 13 item 5): its reductions against exact cases, and the target's recipe (dry run).
+# md-cost: its reductions against exact cases, and the target's recipe (dry run).
 add_test(NAME pipelines_md_cost_reductions COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_md_cost.py)
 set_tests_properties(pipelines_md_cost_reductions PROPERTIES LABELS pipelines)
 add_test(NAME pipelines_md_cost_target
