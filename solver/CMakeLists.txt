@@ -10,7 +10,7 @@ add_library(annsph_solver STATIC
   material/material.cpp material/elastic.cpp material/j2.cpp material/j2_config.cpp material/material_config.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_config.cpp material/dislocation/dislocation_material_vtable.cpp
   material/eos/solver_eos.cpp material/eos/eos_config.cpp
-  parallel/partition.cpp parallel/comm.cpp parallel/halo.cpp parallel/migrate.cpp run/simulation_parallel.cpp
+  parallel/partition.cpp parallel/exact_sum.cpp parallel/comm.cpp parallel/halo.cpp parallel/migrate.cpp run/simulation_parallel.cpp
   scene/scene.cpp scene/scene_identity.cpp run/simulation.cpp
   run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp
   io/snapshot_fields.cpp io/snapshot_xyz.cpp io/particle_h5.cpp io/snapshot_h5.cpp io/checkpoint.cpp
@@ -41,4 +41,6 @@ if(ANNSPH_BUILD_BENCH)
   target_link_libraries(sph-snapshot-bench PRIVATE annsph_solver)
   add_executable(sph-weak bench/weak_scaling.cpp)
   target_link_libraries(sph-weak PRIVATE annsph_solver)
+  add_executable(sph-exact-sum-bench bench/exact_sum_bench.cpp)
+  target_link_libraries(sph-exact-sum-bench PRIVATE annsph_solver)
 endif()

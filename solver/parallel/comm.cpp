@@ -92,19 +92,12 @@ std::vector<double> Comm::allgather(double v) const {
   return all;
 }
 
-void Comm::ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const {
-  if (serial()) return add(acc);
-  constexpr int kTag = 703;
-  const int n = static_cast<int>(acc.size());
-  {
-    const MpiTimer timer(*this);
-    if (rank_ > 0) MPI_Recv(acc.data(), n, MPI_DOUBLE, rank_ - 1, kTag, comm_, MPI_STATUS_IGNORE);
-  }
-  add(acc);
-  const MpiTimer timer(*this);
-  if (rank_ + 1 < size_) MPI_Send(acc.data(), n, MPI_DOUBLE, rank_ + 1, kTag, comm_), count_send(8 * acc.size());
-  count_collective(rank_ == size_ - 1 ? 8 * acc.size() : 0);
-  MPI_Bcast(acc.data(), n, MPI_DOUBLE, size_ - 1, comm_);
+void Comm::sum(std::span<ExactSum> s) const {
+  if (serial() || s.empty()) return;
+  std::vector<std::int64_t> words(s.size() * ExactSum::kWords);
+  for (std::size_t i = 0; i < s.size(); ++i) s[i].pack(words.data() + i * ExactSum::kWords);
+  sum(words.data(), static_cast<int>(words.size()));
+  for (std::size_t i = 0; i < s.size(); ++i) s[i] = ExactSum::unpack(words.data() + i * ExactSum::kWords);
 }
 
 void Comm::gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,

@@ -7,12 +7,12 @@
 #include <mpi.h>
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "exact_sum.hpp"
 #include "partition.hpp"
 
 namespace annsph::parallel {
@@ -20,7 +20,7 @@ namespace annsph::parallel {
 // What a rank has sent since the start, counted where it is sent (here and in halo.cpp, migrate.cpp).
 // Units: bytes of payload, messages.
 struct Traffic {
-  double bytes = 0;   // point to point: halo plans and exchanges, migration, the ordered-sum chain
+  double bytes = 0;   // point to point: halo plans and exchanges, migration
   long messages = 0;
   long collectives = 0;          // reductions, broadcasts, gathers: each a latency of ~log2(ranks) hops
   double collective_bytes = 0;   // this rank's contribution to them
@@ -45,12 +45,11 @@ class Comm {
   bool bcast(bool v, int root) const;
   void bcast(std::string& s, int root) const;
   std::vector<double> allgather(double v) const;  // one value per rank, in rank order
-  // Sums in the order one rank would form them, so that the totals are the same bit for bit on any
-  // rank and thread count: rank r continues rank r-1's partial sums (add(acc) adds this rank's terms
-  // to acc, one after the other in ascending global id) and passes them on; every rank gets the last
-  // rank's totals. Needs what the slabs give: rank r's global ids all below rank r+1's. A chain:
-  // its latency grows with the rank count (a few such sums per step).
-  void ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const;
+  // Exact totals over all ranks, in place: each rank adds its own terms, in any order and split over
+  // any number of threads, to one ExactSum per quantity; one Allreduce of all their limbs leaves on
+  // every rank the accumulators of all terms, whose values are the same bit for bit for any rank and
+  // thread count (docs/model.md §6.8). A latency of ~log2(ranks) hops, 8 ExactSum::kWords bytes each.
+  void sum(std::span<ExactSum> s) const;
   // Root ends with the whole field (of ranges.back().last values, in global-id order): rank r sends
   // its `count` values of the ids [ranges[r].first, ranges[r].last).
   void gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,

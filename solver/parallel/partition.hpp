@@ -7,9 +7,10 @@
 //
 // Slabs are the one partitioner so far. A 3D decomposition (recursive coordinate bisection, which a
 // plate impact needs: a target plate is wide, not long) would also need ownership that is not a
-// block of ids (a list of ids per rank and point-to-point migration by destination rank), halos
-// planned on 3D boxes instead of the axis extent, and a fixed-order energy sum that does not rely on
-// rank r's ids lying below rank r+1's (Comm::ordered_sum).
+// block of ids (a list of ids per rank and point-to-point migration by destination rank) and halos
+// planned on 3D boxes instead of the axis extent. The energy sums need nothing from the partition:
+// they are exact, so any split of the particles over ranks gives the same totals (Comm::sum of
+// ExactSum).
 #include <cstddef>
 #include <memory>
 #include <string>

@@ -66,21 +66,18 @@ void Simulation::restore(RunState s) {
   stats_ = s.stats;             // the rebuild reconstructs the stored list: not a build of the run
 }
 
-// Collective; the sums in global-id order, as one rank forms them.
+// Collective; the sums exact (Comm::sum of ExactSum), the same on any rank and thread count.
 Diagnostics Simulation::diagnostics() const {
   Diagnostics d;
   d.min_density = 1e300;
-  double acc[2] = {0, 0};  // kinetic, internal
-  comm_.ordered_sum(acc, [&](std::span<double> a) {
-    double kinetic = a[0], internal = a[1];
-    for (std::size_t i = p_.first; i < p_.last; ++i) {
-      const double v2 = p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
-      kinetic += 0.5 * p_.mass * v2;
-      internal += p_.mass * p_.E[i];
-    }
-    a[0] = kinetic, a[1] = internal;
-  });
-  d.kinetic = acc[0], d.internal = acc[1];
+  parallel::ExactSum acc[2];  // kinetic, internal
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
+    const double v2 = p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
+    acc[0].add(0.5 * p_.mass * v2);
+    acc[1].add(p_.mass * p_.E[i]);
+  }
+  comm_.sum(acc);
+  d.kinetic = acc[0].value(), d.internal = acc[1].value();
   for (std::size_t i = p_.first; i < p_.last; ++i) {
     double S[9];
     for (int k = 0; k < 9; ++k) S[k] = p_.S[k][i];
@@ -105,55 +102,49 @@ sph::RodGauge::Reduce Simulation::reduce_max() const {
 double Simulation::rod_length() const { return gauge_.length(p_, reduce_min(), reduce_max()); }
 double Simulation::face_diameter() const { return gauge_.face_diameter(p_, reduce_min(), reduce_max()); }
 
-// The sums below run in ascending global id on any rank and thread count (Comm::ordered_sum), so the
-// energies, and the stop decision taken on the kinetic energy, are the same bit for bit everywhere.
+// The sums below are exact and rounded once (Comm::sum of ExactSum, docs/model.md §6.8), so the
+// energies, and the stop decision taken on the kinetic energy, are the same bit for bit on any rank
+// and thread count, whatever order the particles are added in.
 EnergyBudget Simulation::energy_budget() const {
   EnergyBudget b;
-  double acc[2] = {0, 0};  // internal, elastic
-  comm_.ordered_sum(acc, [&](std::span<double> a) {
-    double ie = a[0], el = a[1];
-    for (std::size_t i = p_.first; i < p_.last; ++i) {
-      ie += p_.E[i];
-      if (p_.S[0].empty()) continue;
-      double s = 0;
-      for (int k = 0; k < 9; ++k) s += p_.S[k][i] * (p_.u[k][i] - p_.w[k][i]);
-      el += s / (2 * p_.rho[i]);
-    }
-    a[0] = ie, a[1] = el;
-  });
-  b.kinetic = kinetic_energy();
-  b.internal = p_.mass * acc[0];
-  b.elastic = p_.mass * acc[1];
+  parallel::ExactSum acc[3];  // internal, elastic, kinetic (as kinetic_energy(), in the same collective)
+  for (std::size_t i = p_.first; i < p_.last; ++i) {
+    acc[0].add(p_.E[i]);
+    acc[2].add(p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i]);
+    if (p_.S[0].empty()) continue;
+    double s = 0;
+    for (int k = 0; k < 9; ++k) s += p_.S[k][i] * (p_.u[k][i] - p_.w[k][i]);
+    acc[1].add(s / (2 * p_.rho[i]));
+  }
+  comm_.sum(acc);
+  b.kinetic = 0.5 * p_.mass * acc[2].value();
+  b.internal = p_.mass * acc[0].value();
+  b.elastic = p_.mass * acc[1].value();
   b.stored = energy_.stored;
   b.anvil_loss = energy_.anvil_loss;
   return b;
 }
 
-double Simulation::owned_sum(const sph::Field& f) const {
-  double acc[1] = {0};
-  comm_.ordered_sum(acc, [&](std::span<double> a) {
-    double s = a[0];
-    for (std::size_t i = p_.first; i < p_.last; ++i) s += f[i];
-    a[0] = s;
-  });
-  return acc[0];
-}
-
-void Simulation::account_stored_work(double dt) {
+// Both sums of a step in one collective. The stored share of the plastic work is tracked for a heat
+// fraction strictly between 0 and 1 (1: all heat, nothing stored; 0 or below: not tracked).
+void Simulation::account_step_energies(double dt) {
   const double hf = material_->heat_fraction();
-  if (hf <= 0 || hf >= 1) return;  // all heat (nothing stored), or not tracked
-  energy_.stored += p_.mass * owned_sum(p_.wdot_work) * (1 / hf - 1) * dt;
+  const bool stored = hf > 0 && hf < 1;
+  parallel::ExactSum acc[2];  // v^2 the anvil took, plastic work rate
+  for (std::size_t i = p_.first; i < p_.last; ++i) acc[0].add(rates_.anvil_v2[i]);
+  if (stored)
+    for (std::size_t i = p_.first; i < p_.last; ++i) acc[1].add(p_.wdot_work[i]);
+  comm_.sum(std::span(acc, stored ? 2 : 1));
+  energy_.anvil_loss += 0.5 * p_.mass * acc[0].value();
+  if (stored) energy_.stored += p_.mass * acc[1].value() * (1 / hf - 1) * dt;
 }
 
 double Simulation::kinetic_energy() const {
-  double acc[1] = {0};
-  comm_.ordered_sum(acc, [&](std::span<double> a) {
-    double k = a[0];
-    for (std::size_t i = p_.first; i < p_.last; ++i)
-      k += p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i];
-    a[0] = k;
-  });
-  return 0.5 * p_.mass * acc[0];
+  parallel::ExactSum acc[1];
+  for (std::size_t i = p_.first; i < p_.last; ++i)
+    acc[0].add(p_.v[0][i] * p_.v[0][i] + p_.v[1][i] * p_.v[1][i] + p_.v[2][i] * p_.v[2][i]);
+  comm_.sum(acc);
+  return 0.5 * p_.mass * acc[0].value();
 }
 
 double Simulation::max_temperature() const {
@@ -236,8 +227,7 @@ std::optional<Failure> Simulation::step() {
   StepResult r = integrator_->advance(c, dt, clock_.last_dt, clock_.steps);
   {
     PhaseTimer t(times_.integrate);
-    energy_.anvil_loss += 0.5 * p_.mass * owned_sum(rates_.anvil_v2);
-    account_stored_work(dt);
+    account_step_energies(dt);
     record_face_rate();
   }
   material::StepStats& ms = r.material;

@@ -42,8 +42,8 @@ struct Diagnostics {
 
 // With more than one rank (parallel/comm.hpp) each rank stores and advances a slab of the rod and
 // mirrors its halo; every decision (step size, neighbour rebuilds, stops, failures) is reduced
-// exactly and every sum runs in global-id order, so the trajectory and the energies are the same bit
-// for bit on any rank and thread count. Members marked "collective" must be called by every rank.
+// exactly, every pair sum runs in global-id order and the energy sums are exact, so the trajectory
+// and the energies are the same bit for bit on any rank and thread count. Members marked "collective" must be called by every rank.
 class Simulation {
  public:
   explicit Simulation(scene::Scene s, parallel::Comm comm = {});
@@ -114,8 +114,7 @@ class Simulation {
   void balance();
   void hand_over(const std::vector<parallel::Range>& ranges);
   std::vector<sph::Field*> state_fields();
-  void account_stored_work(double dt);
-  double owned_sum(const sph::Field& f) const;  // collective, in global-id order
+  void account_step_energies(double dt);  // collective: the anvil's loss and the stored work
   void record_face_rate();
   void record_peaks();
   double stable_dt() const;

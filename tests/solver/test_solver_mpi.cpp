@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <bit>
 #include <cmath>
 #include <filesystem>
+#include <random>
+#include <vector>
 
 #include "h5_contents.hpp"
 #include "io/snapshot_h5.hpp"
 #include "material/tensor3.hpp"
+#include "parallel/exact_sum.hpp"
 #include "shot/restart.hpp"
 #include "shot/shot_runner.hpp"
 #include "run/simulation.hpp"
@@ -58,6 +62,29 @@ TEST(Decomposition, RunsOnTheRanksItWasStartedOn) {
   EXPECT_EQ(world().size(), size);
 }
 
+// Each rank adds every size-th term, backwards: the totals of Comm::sum are those of one accumulator
+// of all terms in order, on every rank, in one collective of 8 ExactSum::kWords bytes per total.
+TEST(Decomposition, ExactSumsOverRanksEqualOneAccumulator) {
+  const parallel::Comm comm = parallel::Comm::world();  // a counter of its own
+  std::mt19937_64 g(21);
+  std::vector<double> x(10007);
+  for (double& v : x) v = std::ldexp(static_cast<double>(g() >> 11) * (g() & 1 ? -1 : 1), static_cast<int>(g() % 1200) - 600);
+  parallel::ExactSum one[2], mine[2];
+  for (std::size_t i = 0; i < x.size(); ++i) one[0].add(x[i]), one[1].add(x[i] * x[i]);
+  for (std::size_t i = x.size(); i-- > 0;)
+    if (static_cast<int>(i % comm.size()) == comm.rank()) mine[0].add(x[i]), mine[1].add(x[i] * x[i]);
+  const parallel::Traffic before = comm.traffic();
+  comm.sum(mine);
+  const parallel::Traffic after = comm.traffic();
+  long bad = 0;
+  for (int k = 0; k < 2; ++k)
+    bad += std::bit_cast<std::uint64_t>(mine[k].value()) != std::bit_cast<std::uint64_t>(one[k].value());
+  EXPECT_EQ(world().sum(bad), 0);
+  EXPECT_EQ(after.collectives - before.collectives, comm.serial() ? 0 : 1);
+  EXPECT_EQ(after.collective_bytes - before.collective_bytes, comm.serial() ? 0.0 : 2 * 8.0 * parallel::ExactSum::kWords);
+  EXPECT_EQ(after.bytes, before.bytes);  // no point-to-point message
+}
+
 TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
   const std::vector<std::array<std::string, 3>> cases = {
       {"dislocation", "leapfrog", "article"}, {"dislocation", "symplectic", "article"}, {"j2", "euler", "article"},
@@ -80,7 +107,7 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
     EXPECT_EQ(dist.plastic_substeps(), one.plastic_substeps());
     EXPECT_EQ(dist.last_dt(), one.last_dt());
     EXPECT_EQ(mismatches(dist, one), 0);
-    // the energy sums run in global-id order on any split: equal bit for bit
+    // the energy sums are exact on any split: equal bit for bit
     const auto e1 = one.energy_budget(), e2 = dist.energy_budget();
     EXPECT_EQ(e2.kinetic, e1.kinetic);
     EXPECT_EQ(e2.internal, e1.internal);

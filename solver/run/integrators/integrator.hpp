@@ -1,7 +1,7 @@
 #pragma once
 // A time integrator advances the particles this rank owns over one step of a given size: it calls
 // the SPH sums (sph/rates.hpp) and the material update (material/), and applies the anvil, writing
-// each particle's v^2 the anvil took into rates.anvil_v2 (summed in global-id order by the caller). One file
+// each particle's v^2 the anvil took into rates.anvil_v2 (summed exactly by the caller). One file
 // per integrator in this folder; Simulation (run/simulation.hpp) chooses one by the scene's kind and
 // does what every step shares (step size, EOS, neighbours, energy accounts, failure checks).
 #include <functional>
