@@ -33,7 +33,7 @@ MdConfig md_config_from_json(const nlohmann::json& j, const std::string& name, c
   r.reject_unknown({"description", "elements", "masses_amu", "alloy", "potential", "lattice", "temperatures_K",
                     "validation_temperatures_K", "strain_rate_per_s", "max_pressure_Pa", "max_tension_strain",
                     "timestep_s", "thermostat_damping_s", "barostat_damping_s", "equilibration_s", "block_steps",
-                    "sample_every_steps", "fit_points", "seed", "ranks_per_run"});
+                    "sample_every_steps", "fit_points", "smoothing_points", "seed", "ranks_per_run"});
   MdConfig c;
   if (r.has("elements")) {
     c.elements.clear();
@@ -102,6 +102,9 @@ MdConfig md_config_from_json(const nlohmann::json& j, const std::string& name, c
   c.sample_every_steps = static_cast<int>(r.integer("sample_every_steps", 1, 1000000, c.sample_every_steps));
   if (c.block_steps % c.sample_every_steps) r.fail("sample_every_steps", "a divisor of /block_steps");
   c.fit_points = static_cast<int>(r.integer("fit_points", 3, 1000, c.fit_points));
+  c.smoothing_points = static_cast<int>(r.integer("smoothing_points", 0, 1000, c.smoothing_points));
+  if (c.smoothing_points > 0 && c.smoothing_points < 5)
+    r.fail("smoothing_points", "0 (the block values) or at least 5 blocks for a local quadratic");
   c.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 900000000, static_cast<long>(c.seed)));
   c.ranks_per_run = static_cast<int>(r.integer("ranks_per_run", 1, 100000, c.ranks_per_run));
   c.source = j;
@@ -126,7 +129,9 @@ double mean_atom_mass_kg(const MdConfig& c) {
 }
 
 std::string config_hash(const MdConfig& c) {
-  const std::string text = c.source.dump() + "|" + c.potential_file;
+  nlohmann::json runs = c.source;
+  if (runs.is_object()) runs.erase("smoothing_points"), runs.erase("description");
+  const std::string text = runs.dump() + "|" + c.potential_file;
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(text.data(), text.size(), md, &len, EVP_sha256(), nullptr);

@@ -30,6 +30,9 @@ struct MdConfig {
   int block_steps = 100;              // one block average per this many steps
   int sample_every_steps = 5;         // samples within a block
   int fit_points = 20;                // K by least squares over this many nearest blocks (article)
+  // E and P of each isotherm: the local quadratic in rho over this many nearest blocks, or 0 for the
+  // block values themselves (model.md §8.6). Only the merge reads it: changing it re-runs no MD.
+  int smoothing_points = 0;
   std::uint64_t seed = 12345;
   int ranks_per_run = 1;
   nlohmann::json source;              // the config text as read, for provenance
@@ -43,6 +46,8 @@ MdConfig load_md_config(const std::string& path);
 MdConfig md_config_from_json(const nlohmann::json& j, const std::string& name, const std::string& base_dir);
 
 double mean_atom_mass_kg(const MdConfig& c);
-std::string config_hash(const MdConfig& c);  // sha-256 of the canonical config JSON
+// sha-256 of the canonical config JSON without the keys no LAMMPS run reads (description, and
+// smoothing_points, which only the merge reads), so a change of those reuses the finished runs
+std::string config_hash(const MdConfig& c);
 
 }  // namespace annsph::md

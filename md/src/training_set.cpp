@@ -114,14 +114,22 @@ constexpr int kGrueneisenStride = 5;  // one Gamma point every 5 blocks of the c
 
 struct Isotherm {
   double T_K = 0;
-  std::vector<double> strain, rho, E, P, T, K;
+  std::vector<double> strain, rho, E, P, T, K;  // what the net is trained on
+  std::vector<double> E_block, P_block;         // the canonical estimators per block, before any smoothing
   RawBlocks raw;
   std::vector<double> K_raw;  // K from the raw block pressures: only for the noise figures
 };
 
+// The local quadratic over the `npoints` nearest blocks at every block's density (model.md §8.6).
+std::vector<double> smoothed(const std::vector<double>& rho, const std::vector<double>& y, int npoints) {
+  std::vector<double> s(y.size());
+  for (size_t i = 0; i < y.size(); ++i) s[i] = local_polynomial(rho, y, rho[i], npoints, kNoiseDegree);
+  return s;
+}
+
 // Tension branch reversed up to cavitation, then compression: one curve ordered by density,
 // so the least-squares K near zero pressure uses points on both sides.
-Isotherm join(double T_K, const Curve& tension, const Curve& compression, int fit_points) {
+Isotherm join(double T_K, const Curve& tension, const Curve& compression, int fit_points, int smoothing_points) {
   Isotherm iso;
   iso.T_K = T_K;
   auto take = [&](const Curve& c, long i) {
@@ -134,23 +142,29 @@ Isotherm join(double T_K, const Curve& tension, const Curve& compression, int fi
   };
   for (long i = cavitation_cut(tension.P, CavitationRule{}) - 1; i >= 0; --i) take(tension, i);
   for (long i = 0; i < static_cast<long>(compression.P.size()); ++i) take(compression, i);
-  iso.K = bulk_modulus_least_squares(iso.rho, iso.P, fit_points);
+  iso.E_block = iso.E, iso.P_block = iso.P;
+  iso.K = bulk_modulus_least_squares(iso.rho, iso.P_block, fit_points);
   iso.K_raw = bulk_modulus_least_squares(iso.rho, iso.raw.P, fit_points);
+  if (smoothing_points > 0 && iso.rho.size() > static_cast<size_t>(kNoiseDegree)) {
+    iso.E = smoothed(iso.rho, iso.E_block, smoothing_points);
+    iso.P = smoothed(iso.rho, iso.P_block, smoothing_points);
+  }
   return iso;
 }
 
 // Scatter of each quantity about its smooth curve along the isotherm (curve_smoothing.hpp),
-// for the canonical estimators and for the raw block values they replace.
+// for the canonical estimators per block (before any smoothing) and for the raw block values.
 nlohmann::json isotherm_noise(const Isotherm& iso) {
   const auto noise = [&](const std::vector<double>& y) { return local_fit_noise(iso.rho, y, kNoisePoints, kNoiseDegree); };
   double dT = 0;  // mean kinetic minus nominal temperature: a lagging thermostat would show here
   for (double t : iso.raw.T) dT += (t - iso.T_K) / static_cast<double>(iso.raw.T.size());
-  return {{"P_Pa", noise(iso.P)},         {"E_J_per_kg", noise(iso.E)},     {"T_K", noise(iso.T)},
+  return {{"P_Pa", noise(iso.P_block)},   {"E_J_per_kg", noise(iso.E_block)}, {"T_K", noise(iso.T)},
           {"K_Pa", noise(iso.K)},         {"raw_P_Pa", noise(iso.raw.P)},   {"raw_E_J_per_kg", noise(iso.raw.E)},
           {"raw_T_K", noise(iso.raw.T)},  {"raw_K_Pa", noise(iso.K_raw)},   {"raw_T_minus_nominal_K", dT}};
 }
 
-void write_isotherm(h5::File& f, const std::string& g, const Isotherm& iso, const Curve& comp, const nlohmann::json& noise) {
+void write_isotherm(h5::File& f, const std::string& g, const Isotherm& iso, const Curve& comp, const nlohmann::json& noise,
+                    int smoothing_points) {
   f.write(g + "/strain", iso.strain, "1 (engineering, each box edge; < 0 compression)");
   f.write(g + "/" + ts::kRho.name, iso.rho, ts::kRho.units);
   f.write(g + "/" + ts::kE.name, iso.E, ts::kE.units);
@@ -158,6 +172,14 @@ void write_isotherm(h5::File& f, const std::string& g, const Isotherm& iso, cons
   f.write(g + "/" + ts::kT.name, iso.T, ts::kT.units);
   f.write(g + "/" + ts::kK.name, iso.K, ts::kK.units);
   for (const RawColumn& col : kRawColumns) f.write(g + "/raw/" + col.name, iso.raw.*col.member, col.units);
+  if (smoothing_points > 0) {
+    f.write(g + "/block/" + ts::kE.name, iso.E_block, ts::kE.units);
+    f.write(g + "/block/" + ts::kP.name, iso.P_block, ts::kP.units);
+    f.set_attr(g + "/block", "description",
+               "the canonical estimators per block before smoothing; the isotherm's E and P are their local quadratic "
+               "in rho over the smoothing_points nearest blocks, evaluated at each block's rho");
+  }
+  f.set_attr(g, "smoothing_points", static_cast<double>(smoothing_points));
   f.set_attr(g + "/raw", "description",
              "block averages as measured; the isotherm's rho E P T K are the canonical estimators at T_target_K: "
              "E = <PE>/N - E0 + 3/2 k_B T, P = <P_virial> + N k_B T / V, T = T_target_K");
@@ -168,7 +190,7 @@ void write_isotherm(h5::File& f, const std::string& g, const Isotherm& iso, cons
 
 std::vector<IsothermView> views(const std::vector<Isotherm>& isos, bool raw) {
   std::vector<IsothermView> v;
-  for (const Isotherm& i : isos) v.push_back({i.T_K, &i.rho, raw ? &i.raw.E : &i.E, raw ? &i.raw.P : &i.P});
+  for (const Isotherm& i : isos) v.push_back({i.T_K, &i.rho, raw ? &i.raw.E : &i.E_block, raw ? &i.raw.P : &i.P_block});
   std::sort(v.begin(), v.end(), [](const IsothermView& a, const IsothermView& b) { return a.T_K < b.T_K; });
   return v;
 }
@@ -247,7 +269,13 @@ void write_metadata(h5::File& f, const MdConfig& c, const StaticReference& ref, 
   f.set_attr("/", "units", "SI: rho kg/m^3, E J/kg from the static 0 K crystal, P Pa, T K, K Pa, Gamma 1");
   f.set_attr("/", "estimators",
              "canonical at the thermostat's T: T = T_target; E = <PE>/N - E0 + 3/2 k_B T per atom (classical "
-             "equipartition); P = <P_virial> + N k_B T / V. The measured block values are under <isotherm>/raw/");
+             "equipartition); P = <P_virial> + N k_B T / V. The measured block values are under <isotherm>/raw/" +
+                 std::string(c.smoothing_points > 0
+                                 ? "; E and P then smoothed along each isotherm by a local quadratic in rho over the " +
+                                       std::to_string(c.smoothing_points) +
+                                       " nearest blocks (the per-block estimators under <isotherm>/block/; K from those)"
+                                 : ""));
+  f.set_attr("/", "smoothing_points", static_cast<double>(c.smoothing_points));
 }
 }  // namespace
 
@@ -266,11 +294,12 @@ MergeSummary merge_parts(const std::string& out, const std::string& parts_dir, c
       const Curve comp = read_part(parts_dir + "/" + k.name() + ".h5");
       const Curve tens = read_part(parts_dir + "/" + tk.name() + ".h5");
       natoms = comp.natoms;
-      Isotherm iso = join(k.T_K, tens, comp, c.fit_points);
+      Isotherm iso = join(k.T_K, tens, comp, c.fit_points, c.smoothing_points);
       const std::string name = "T" + std::to_string(static_cast<long>(std::lround(k.T_K))) + "K";
       const nlohmann::json n = isotherm_noise(iso);
       noise[(k.validation ? "validation/" : "") + name] = n;
-      write_isotherm(f, std::string(k.validation ? ts::kValidationIsotherms : ts::kIsotherms) + "/" + name, iso, comp, n);
+      write_isotherm(f, std::string(k.validation ? ts::kValidationIsotherms : ts::kIsotherms) + "/" + name, iso, comp, n,
+                     c.smoothing_points);
       if (std::fabs(k.T_K - 300) < 1e-9) zero_pressure_point(iso, sum);
       sets[k.validation ? 1 : 0].push_back(std::move(iso));
     }

@@ -17,10 +17,22 @@ def main():
     f = h5py.File(a.data, "r")
     summary = {"definition": "|prediction - target| / (training data range of the output)"}
     ranges = {q: np.ptp(f["dataset/" + q][:]) for q in ("P", "T", "K")}
-    for name, group in (("training", "dataset"), ("validation", "validation/dataset")):
-        if group not in f:
+    for name, group in (("training", "dataset"), ("validation", "validation/dataset"), ("validation_blocks", None)):
+        if name == "validation_blocks":
+            # a smoothed data set (md smoothing_points) keeps its per-block estimators: the same EOS against
+            # those, i.e. with the blocks' scatter in the inputs and targets (model.md §8.6)
+            isos = f["validation/isotherms"] if "validation/isotherms" in f else {}
+            blocks = [isos[k] for k in isos if "block" in isos[k]]
+            if not blocks:
+                continue
+            cols = {"rho": np.concatenate([g["rho"][:] for g in blocks]), "E": np.concatenate([g["block/E"][:] for g in blocks]),
+                    "P": np.concatenate([g["block/P"][:] for g in blocks]), "T": np.concatenate([g["T"][:] for g in blocks]),
+                    "K": np.concatenate([g["K"][:] for g in blocks])}
+        elif group not in f:
             continue
-        rho, E = f[group + "/rho"][:], f[group + "/E"][:]
+        else:
+            cols = {q: f[group + "/" + q][:] for q in ("rho", "E", "P", "T", "K")}
+        rho, E = cols["rho"], cols["E"]
         pts = os.path.join(a.out, name + "_points.csv")
         res = os.path.join(a.out, name + "_eos.csv")
         with open(pts, "w") as o:
@@ -32,7 +44,7 @@ def main():
         rows = {"rho_kg_m3": rho, "E_J_kg": E}
         errs = {}
         for q, col in (("P", "P_Pa"), ("T", "T_K"), ("K", "K_Pa")):
-            t = f[group + "/" + q][:]
+            t = cols[q]
             rows[q + "_md"] = t
             rows[q + "_ann"] = pred[col]
             d = np.abs(pred[col] - t) / ranges[q]
@@ -67,9 +79,9 @@ def main():
         summary["thermodynamics"] = json.load(open(os.path.join(a.out, "thermo.json")))
     with open(os.path.join(a.out, "summary.json"), "w") as o:
         json.dump(summary, o, indent=2)
-    for name in ("training", "validation"):
+    for name in ("training", "validation", "validation_blocks"):
         if name in summary:
-            print("eos-check: %-10s " % name + "  ".join(
+            print("eos-check: %-17s " % name + "  ".join(
                 "%s %.3f%% / %.2f%%" % (q, 100 * summary[name][q]["mean"], 100 * summary[name][q]["max"]) for q in "PTK"))
     return 0
 

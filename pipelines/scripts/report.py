@@ -132,9 +132,9 @@ def main():
         md.append("## ANN EOS errors\n")
         md.append("%s.\n" % s["definition"])
         md.append("| set | P mean | P max | T mean | T max | K mean | K max |\n|---|---|---|---|---|---|---|")
-        for name in ("training", "validation"):
+        for name in ("training", "validation", "validation_blocks"):
             if name in s:
-                md.append("| %s | " % name + " | ".join("%.3f%% | %.2f%%" % (100 * s[name][q]["mean"], 100 * s[name][q]["max"]) for q in "PTK") + " |")
+                md.append("| %s | " % {"validation_blocks": "validation, per-block estimators (unsmoothed)"}.get(name, name) + " | ".join("%.3f%% | %.2f%%" % (100 * s[name][q]["mean"], 100 * s[name][q]["max"]) for q in "PTK") + " |")
         md.append("")
         if "table_check" in s:
             t = s["table_check"]

@@ -44,6 +44,13 @@ TEST(MdConfig, ErrorsNameTheJsonPath) {
   j["sample_every_steps"] = 7;
   EXPECT_NE(error_of(j).find("divisor"), std::string::npos);
   j = base();
+  j["smoothing_points"] = 3;
+  EXPECT_NE(error_of(j).find("/smoothing_points: expected 0 (the block values) or at least 5"), std::string::npos)
+      << error_of(j);
+  j = base();
+  j["smoothing_points"] = -1;
+  EXPECT_NE(error_of(j).find("/smoothing_points"), std::string::npos) << error_of(j);
+  j = base();
   j["elements"] = {"Cu", "Al"};
   j["masses_amu"] = {63.546, 26.98};
   j["alloy"] = {{"fractions", {{"Zn", 0.1}}}};

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "annsph/common/hdf5_io.hpp"
 #include "run_command.hpp"
@@ -110,6 +112,41 @@ TEST_F(MdIsotherms, InterruptedRunResumesToTheSameData) {
   EXPECT_NE(r.output.find("done earlier"), std::string::npos) << r.output;
   const auto a = h5::File::open_read((*dir / "a.h5").string()), b = h5::File::open_read(out);
   for (const char* d : {"/dataset/rho", "/dataset/E", "/dataset/P", "/dataset/T", "/dataset/K"}) EXPECT_EQ(a.read(d), b.read(d)) << d;
+}
+
+// smoothing_points only changes the merge: the finished runs are reused, E and P become the local
+// quadratic through the per-block estimators (kept under block/), which lie about it with the stored noise
+TEST_F(MdIsotherms, SmoothingReusesTheRunsAndKeepsTheBlockValues) {
+  const auto parts = *dir / "s.h5.parts";
+  std::filesystem::copy(*dir / "a.h5.parts", parts);
+  auto cfg = nlohmann::json::parse(kTiny);
+  cfg["smoothing_points"] = 21;
+  std::ofstream(*dir / "smooth.json") << cfg.dump();
+  const auto r = run(md("--config " + (*dir / "smooth.json").string() + " --out " + (*dir / "s.h5").string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  long reused = 0;
+  for (size_t at = r.output.find("done earlier"); at != std::string::npos; at = r.output.find("done earlier", at + 1)) ++reused;
+  EXPECT_EQ(reused, 4) << r.output;  // both temperatures, both branches: no LAMMPS run
+  const auto a = h5::File::open_read((*dir / "a.h5").string()), s = h5::File::open_read((*dir / "s.h5").string());
+  const std::string g = "/isotherms/T600K";
+  EXPECT_EQ(s.read(g + "/block/E"), a.read(g + "/E"));
+  EXPECT_EQ(s.read(g + "/block/P"), a.read(g + "/P"));
+  EXPECT_EQ(s.read(g + "/K"), a.read(g + "/K"));  // K from the per-block pressures in both
+  EXPECT_EQ(s.attr_double(g, "noise_E_J_per_kg"), a.attr_double(g, "noise_E_J_per_kg"));
+  EXPECT_EQ(s.attr_double(g, "smoothing_points"), 21);
+  const auto rho = s.read(g + "/rho"), E = s.read(g + "/E"), Eb = s.read(g + "/block/E");
+  ASSERT_EQ(E.size(), Eb.size());
+  double ss = 0, rough_s = 0, rough_b = 0;
+  for (size_t i = 0; i < E.size(); ++i) ss += (E[i] - Eb[i]) * (E[i] - Eb[i]);
+  for (size_t i = 1; i + 1 < E.size(); ++i)  // second differences: the smoothed curve has almost none of the noise's
+    rough_s += std::fabs(E[i + 1] - 2 * E[i] + E[i - 1]), rough_b += std::fabs(Eb[i + 1] - 2 * Eb[i] + Eb[i - 1]);
+  const double rms = std::sqrt(ss / static_cast<double>(E.size())), noise = s.attr_double(g, "noise_E_J_per_kg");
+  EXPECT_GT(rms, 0.3 * noise);
+  EXPECT_LT(rms, 1.5 * noise);
+  EXPECT_LT(rough_s, 0.2 * rough_b);
+  // the training pairs are the smoothed curves
+  const auto dE = s.read("/dataset/E");
+  EXPECT_NE(std::find(dE.begin(), dE.end(), E[E.size() / 2]), dE.end());
 }
 
 TEST_F(MdIsotherms, ConfigErrorsStopBeforeLammps) {

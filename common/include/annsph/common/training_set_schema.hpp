@@ -15,7 +15,7 @@ inline constexpr int kFormatVersion = 2;
 
 inline constexpr const char* kTrainingGroup = "/dataset";
 inline constexpr const char* kValidationGroup = "/validation/dataset";
-inline constexpr const char* kIsotherms = "/isotherms";                       // T<T>K/{strain,rho,E,P,T,K,raw/}
+inline constexpr const char* kIsotherms = "/isotherms";                       // T<T>K/{strain,rho,E,P,T,K,raw/,block/}
 inline constexpr const char* kValidationIsotherms = "/validation/isotherms";
 inline constexpr const char* kGrueneisenGroup = "/grueneisen";
 inline constexpr const char* kUnitsAttr = "units";
