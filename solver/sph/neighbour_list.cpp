@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <omp.h>
+
 namespace annsph::sph {
 
 void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
@@ -101,10 +103,14 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   // contiguous range of particles, so its windows are copied into place in one piece.
   window_offset_.assign(n + 1, 0);  // particles other ranks own get empty lists
   std::size_t pairs = 0;
+  if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
 #pragma omp parallel reduction(+ : pairs)
   {
-    std::vector<std::uint32_t> list, words;
-    std::vector<std::uint64_t> bits;
+    Scratch& s = scratch_[omp_get_thread_num()];
+    std::vector<std::uint32_t>& list = s.list;
+    std::vector<std::uint32_t>& words = s.words;
+    std::vector<std::uint64_t>& bits = s.bits;
+    words.clear();
     std::size_t my_first = n;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = p.first; i < p.last; ++i) {

@@ -79,6 +79,13 @@ class NeighbourList {
   std::vector<std::uint32_t> window_offset_, window_;
   Vec3Field x_at_build_;
   long builds_ = 0;
+  // Each thread's search buffers, kept between builds: a fresh window buffer grown by push_back at
+  // every build cost more than the search itself (its reallocations and first-touch page faults).
+  struct Scratch {
+    std::vector<std::uint32_t> list, words;
+    std::vector<std::uint64_t> bits;
+  };
+  std::vector<Scratch> scratch_;
 };
 
 }  // namespace annsph::sph
