@@ -87,20 +87,19 @@ void read_state(const h5::File& f, run::RunState& s) {
 // A field: its length is checked before anything is read, then every value is finite. A field with one
 // value per particle is read for this rank's stored particles only (io/particle_h5.hpp); any other
 // (empty, or of another length) whole.
-sph::Field read_field(const h5::File& f, const std::string& name, const OwnedParticles& stored, std::size_t n_local,
-                      std::size_t n) {
+std::vector<double> read_field(const h5::File& f, const std::string& name, const OwnedParticles& stored,
+                               std::size_t n_local, std::size_t n) {
   const long len = f.length(name);
   const bool per_particle = n == n_local;
   const std::size_t want = per_particle ? static_cast<std::size_t>(stored.total) : n;
   if (len < 0 || static_cast<std::size_t>(len) != want)
     throw InputError(f.path() + ": " + name + ": " + std::to_string(len) + " values, expected " + std::to_string(want));
-  sph::Field v;
+  std::vector<double> v;
   if (per_particle) {
     v.assign(n, 0.0);
     read_particle_field(f, name, stored, [&](std::size_t i, double x) { v[i] = x; });
   } else {
-    const std::vector<double> whole = f.read(name);
-    v.assign(whole.begin(), whole.end());
+    v = f.read(name);
   }
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
@@ -122,7 +121,7 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
       if (v.size() == p.n)  // one value per stored particle
         write_particle_field(f, c, name, owned, v, units);
       else
-        f.write(name, std::vector<double>(v.begin(), v.end()), units);
+        f.write(name, v, units);
     };
     for (const auto& n : fields(p, m, correction)) write("/" + n.name, *n.f, n.units);
     f.ensure_group("/eos");
@@ -173,7 +172,7 @@ run::RunState read_checkpoint(const std::string& path, const OwnedParticles& sto
   s.eos_state = f.exists("/eos/T");
   if (s.eos_state)
     for (auto& n : eos_fields(p)) named.push_back({"eos/" + n.name, n.f, n.units});
-  std::vector<sph::Field> values;
+  std::vector<std::vector<double>> values;
   for (const auto& n : named) values.push_back(read_field(f, "/" + n.name, stored, p.n, n.f->size()));
   if (f.exists("/neighbours/x_build_z")) {
     const char* ax = "xyz";

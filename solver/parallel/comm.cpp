@@ -107,7 +107,7 @@ void Comm::ordered_sum(std::span<double> acc, const std::function<void(std::span
   MPI_Bcast(acc.data(), n, MPI_DOUBLE, size_ - 1, comm_);
 }
 
-void Comm::gather(const double* mine, std::size_t count, sph::Field& whole, const std::vector<Range>& ranges,
+void Comm::gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
                   int root) const {
   if (serial()) {
     whole.assign(mine, mine + count);

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "../sph/field.hpp"
 #include "partition.hpp"
 
 namespace annsph::parallel {
@@ -54,7 +53,7 @@ class Comm {
   void ordered_sum(std::span<double> acc, const std::function<void(std::span<double>)>& add) const;
   // Root ends with the whole field (of ranges.back().last values, in global-id order): rank r sends
   // its `count` values of the ids [ranges[r].first, ranges[r].last).
-  void gather(const double* mine, std::size_t count, sph::Field& whole, const std::vector<Range>& ranges,
+  void gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
               int root) const;
 
   // Wall seconds this rank spent inside MPI (waiting for the others included), shared by copies.

@@ -5,7 +5,6 @@
 #include <span>
 #include <vector>
 
-#include "../sph/field.hpp"
 #include "comm.hpp"
 #include "partition.hpp"
 
@@ -15,6 +14,6 @@ namespace annsph::parallel {
 // room for its `to` block; the empty ones (state a material does not have) are skipped. Collective.
 // Returns the number of particles this rank received.
 std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to, std::size_t base,
-                    std::span<sph::Field* const> fields);
+                    std::span<std::vector<double>* const> fields);
 
 }  // namespace annsph::parallel

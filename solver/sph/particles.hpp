@@ -8,10 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "field.hpp"
-
 namespace annsph::sph {
 
+using Field = std::vector<double>;
 using Vec3Field = std::array<Field, 3>;
 using Tensor = std::array<Field, 9>;
 

@@ -14,7 +14,7 @@ namespace {
 constexpr double kD0 = 8e-3, kL0 = 12e-3;
 
 struct Rod {
-  annsph::sph::Field x, y, z;
+  std::vector<double> x, y, z;
   double h;
 };
 

@@ -313,7 +313,7 @@ TEST(Output, ParticlesOfAnyOwnershipLandAtTheirGlobalIds) {
   const std::uint64_t n = 1001;
   io::OwnedParticles o;
   o.total = n;
-  sph::Field mine;
+  std::vector<double> mine;
   for (std::uint64_t g = n; g-- > 0;)
     if (static_cast<int>(g % world().size()) == world().rank()) {
       o.local.push_back(mine.size());
@@ -332,7 +332,7 @@ TEST(Output, ParticlesOfAnyOwnershipLandAtTheirGlobalIds) {
   const auto f = h5::File::open_read(path);
   const auto v = f.read("/v");
   for (std::uint64_t g = 0; g < n; ++g) bad += v[g] != 1.5 * static_cast<double>(g);
-  sph::Field back(mine.size(), -1);
+  std::vector<double> back(mine.size(), -1);
   io::read_particle_field(f, "/v", o, [&](std::size_t i, double x) { back[i] = x; });
   bad += back != mine;
   EXPECT_EQ(bad, 0);
