@@ -6,6 +6,21 @@ import argparse, csv, json, os, subprocess, sys
 import h5py
 import numpy as np
 
+Q = ("rho", "E", "P", "T", "K")
+
+def columns(f, group):
+    return {q: f[group + "/" + q][:] for q in Q} if group in f else None
+
+def block_columns(f):
+    """A smoothed data set (md smoothing_points) keeps its per-block estimators: the same EOS against those,
+    i.e. with the blocks' scatter in the inputs and targets (model.md §8.6). None without them."""
+    isos = f["validation/isotherms"] if "validation/isotherms" in f else {}
+    blocks = [isos[k] for k in isos if "block" in isos[k]]
+    if not blocks:
+        return None
+    path = {"E": "block/E", "P": "block/P"}
+    return {q: np.concatenate([g[path.get(q, q)][:] for g in blocks]) for q in Q}
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--data", required=True)
@@ -17,21 +32,10 @@ def main():
     f = h5py.File(a.data, "r")
     summary = {"definition": "|prediction - target| / (training data range of the output)"}
     ranges = {q: np.ptp(f["dataset/" + q][:]) for q in ("P", "T", "K")}
-    for name, group in (("training", "dataset"), ("validation", "validation/dataset"), ("validation_blocks", None)):
-        if name == "validation_blocks":
-            # a smoothed data set (md smoothing_points) keeps its per-block estimators: the same EOS against
-            # those, i.e. with the blocks' scatter in the inputs and targets (model.md §8.6)
-            isos = f["validation/isotherms"] if "validation/isotherms" in f else {}
-            blocks = [isos[k] for k in isos if "block" in isos[k]]
-            if not blocks:
-                continue
-            cols = {"rho": np.concatenate([g["rho"][:] for g in blocks]), "E": np.concatenate([g["block/E"][:] for g in blocks]),
-                    "P": np.concatenate([g["block/P"][:] for g in blocks]), "T": np.concatenate([g["T"][:] for g in blocks]),
-                    "K": np.concatenate([g["K"][:] for g in blocks])}
-        elif group not in f:
+    for name, cols in (("training", columns(f, "dataset")), ("validation", columns(f, "validation/dataset")),
+                       ("validation_blocks", block_columns(f))):
+        if cols is None:
             continue
-        else:
-            cols = {q: f[group + "/" + q][:] for q in ("rho", "E", "P", "T", "K")}
         rho, E = cols["rho"], cols["E"]
         pts = os.path.join(a.out, name + "_points.csv")
         res = os.path.join(a.out, name + "_eos.csv")
