@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <experimental/simd>
 
 #include "annsph/eos/ann_net.hpp"
 
@@ -24,24 +25,22 @@ constexpr int kBlock = 64;  // batched path: states per block (buffers stay in L
 constexpr double kLn2 = 0.69314718055994530942;
 
 // out[k][c] = (c < nbias ? b[k] : 0) + sum_m w[k][m] in[m][c], for cols columns, with
-// neuron-major blocks (row stride ld). Accumulators for kChunk columns are a local array, so
-// they stay in registers across the m loop: one load and one FMA per multiply.
+// neuron-major blocks (row stride ld). The kChunk accumulators are one explicit vector, so they stay
+// in registers across the m loop (one load and one FMA per multiply) whatever the compiler's tuning:
+// left to the auto-vectoriser, GCC 12's generic tuning (what -march=native gives on Intel CPUs it
+// does not know) builds the same loop from lane shuffles and runs it several times slower. Each
+// lane is one column's sum in the order m = 0, 1, ..., as a scalar loop would form it.
 constexpr int kChunk = 16;
+using ChunkV = std::experimental::fixed_size_simd<double, kChunk>;
 [[gnu::always_inline]] inline void layer_block(int nout, int nin, const double* __restrict w /*row-major*/, const double* __restrict b,
                  const double* __restrict in, double* __restrict out, int ld, int cols, int nbias) {
+  namespace stdx = std::experimental;
   for (int k = 0; k < nout; ++k) {
     const double* wk = w + static_cast<size_t>(k) * nin;
     for (int c0 = 0; c0 < cols; c0 += kChunk) {
-      double acc[kChunk];
-      const double init = c0 < nbias ? b[k] : 0.0;
-      for (int c = 0; c < kChunk; ++c) acc[c] = init;
-      for (int m = 0; m < nin; ++m) {
-        const double wkm = wk[m];
-        const double* row = in + static_cast<size_t>(m) * ld + c0;
-        for (int c = 0; c < kChunk; ++c) acc[c] += wkm * row[c];
-      }
-      double* o = out + static_cast<size_t>(k) * ld + c0;
-      for (int c = 0; c < kChunk; ++c) o[c] = acc[c];
+      ChunkV acc(c0 < nbias ? b[k] : 0.0);
+      for (int m = 0; m < nin; ++m) acc += wk[m] * ChunkV(in + static_cast<size_t>(m) * ld + c0, stdx::element_aligned);
+      acc.copy_to(out + static_cast<size_t>(k) * ld + c0, stdx::element_aligned);
     }
   }
 }
