@@ -112,23 +112,28 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     sweep.write_csv_atomic(table, os.path.join(a.out, "reproduce.csv"),
                            "article reproduction runs (pipelines/scripts/reproduce.py); lengths mm; article = Table A1 model columns")
-    write_markdown(table, os.path.join(a.out, "reproduce.md"))
+    spacing = a.spacing or tmpl["particles"]["spacing_m"]
+    write_markdown(table, os.path.join(a.out, "reproduce.md"), spacing * 1e3)
     print(open(os.path.join(a.out, "reproduce.md")).read())
     return 0 if ok else 1
 
 def mean_spread(xs):
     return statistics.fmean(xs), (max(xs) - min(xs)) / 2 if len(xs) > 1 else 0.0
 
-def write_markdown(table, path):
+def write_markdown(table, path, h_mm):
     out = ["# Article reproduction", "",
            "Our solver against the article's own model (Table A1 'model' columns, its L0 and D0). Mean over "
            "orientation seeds, +- half the range. err = (ours - article)/article; dL = L0 - Lf, eps = Df/D0 - 1. "
-           "Goal: every shot within %g %% in Lf and %g %% in Df." % (100 * GOAL_L, 100 * GOAL_D), ""]
+           "Goal: every shot within %g %% in Lf and %g %% in Df. Particle spacing h = %.3g mm; 'article - centre' is the "
+           "article's Df less our centre estimator's, in mm: a difference that stays the same from shot to shot is a "
+           "matter of how the diameter is measured, one that grows with v a matter of the material's response." % (
+               100 * GOAL_L, 100 * GOAL_D, h_mm), ""]
     for vname in dict.fromkeys(t["variant"] for t in table):
         rows = [t for t in table if t["variant"] == vname]
         out += ["## %s" % vname, "",
-                "| v m/s | seeds | Lf article | Lf ours | err Lf | dL err | Df article | Df centre | err | Df caliper | err | Df area | err | eps err (caliper) |",
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                "| v m/s | seeds | Lf article | Lf ours | err Lf | dL err | Df article | Df centre | err | Df caliper | err | Df area | err | eps err (caliper) | article - centre |",
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        gaps = []
         within, n, errs = 0, 0, {"L": [], "dL": [], "c": [], "k": [], "a": [], "eps": []}
         spread = {"L": 0.0, "c": 0.0, "k": 0.0, "a": 0.0}  # largest half range over the seeds
         for v in dict.fromkeys(t["velocity_m_s"] for t in rows):
@@ -144,16 +149,20 @@ def write_markdown(table, path):
                 errs[key].append(abs(e[key]))
             for key, x in (("L", Ls), ("c", cs), ("k", ks), ("a", ars)):
                 spread[key] = max(spread[key], x)
+            gaps.append(Da - c)
             n += 1
             within += abs(e["L"]) <= GOAL_L and abs(e["k"]) <= GOAL_D
-            out.append("| %s | %d | %.3f | %.3f +- %.3f | %+.2f %% | %+.1f %% | %.3f | %.3f +- %.3f | %+.2f %% | %.3f +- %.3f | %+.2f %% | %.3f +- %.3f | %+.2f %% | %+.1f %% |" % (
+            out.append("| %s | %d | %.3f | %.3f +- %.3f | %+.2f %% | %+.1f %% | %.3f | %.3f +- %.3f | %+.2f %% | %.3f +- %.3f | %+.2f %% | %.3f +- %.3f | %+.2f %% | %+.1f %% | %+.3f |" % (
                 v, len(g), La, L, Ls, 100 * e["L"], 100 * e["dL"], Da, c, cs, 100 * e["c"], k, ks, 100 * e["k"], ar, ars,
-                100 * e["a"], 100 * e["eps"]))
+                100 * e["a"], 100 * e["eps"], Da - c))
         m = {k: 100 * statistics.fmean(v) for k, v in errs.items()}
         out += ["", "Mean |err|: Lf %.2f %%, shortening %.1f %%, Df centre %.2f %%, caliper %.2f %%, area %.2f %%, radial strain (caliper) %.1f %%. "
                 "Shots within the goal (Lf and caliper Df): %d of %d. Largest seed half range: Lf %.3f mm, Df centre %.3f, "
                 "caliper %.3f, area %.3f mm." % (m["L"], m["dL"], m["c"], m["k"], m["a"], m["eps"], within, n, spread["L"],
-                                                spread["c"], spread["k"], spread["a"]), ""]
+                                                spread["c"], spread["k"], spread["a"]),
+                "", "Article - centre over the %d shots: mean %+.3f mm (%+.2f h), standard deviation %.3f mm, from %+.3f to %+.3f mm." % (
+                    len(gaps), statistics.fmean(gaps), statistics.fmean(gaps) / h_mm,
+                    statistics.stdev(gaps) if len(gaps) > 1 else 0.0, min(gaps), max(gaps)), ""]
     tmp = path + ".tmp"
     open(tmp, "w").write("\n".join(out) + "\n")
     os.replace(tmp, path)
