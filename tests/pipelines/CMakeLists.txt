@@ -23,3 +23,7 @@ set_tests_properties(pipelines_md_cost_reductions PROPERTIES LABELS pipelines)
 add_test(NAME pipelines_md_cost_target
   COMMAND make -n -C ${CMAKE_SOURCE_DIR}/pipelines RUN=${CMAKE_BINARY_DIR}/md-cost-dry BIN=${CMAKE_BINARY_DIR}/bin md-cost)
 set_tests_properties(pipelines_md_cost_target PROPERTIES LABELS pipelines PASS_REGULAR_EXPRESSION "md_cost.py run --config")
+
+# reproduce: the table's errors and the article-minus-centre summary against a hand-made table.
+add_test(NAME pipelines_reproduce_table COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce.py)
+set_tests_properties(pipelines_reproduce_table PROPERTIES LABELS pipelines)
