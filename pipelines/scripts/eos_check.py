@@ -90,4 +90,5 @@ def main():
     return 0
 
 if __name__ == "__main__":
-    sys.exit(main())
+    import cli
+    sys.exit(cli.run(main))

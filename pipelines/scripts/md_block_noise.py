@@ -45,4 +45,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    import cli
+    sys.exit(cli.run(main))

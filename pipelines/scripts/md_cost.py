@@ -623,4 +623,5 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    import cli
+    sys.exit(cli.run(main))

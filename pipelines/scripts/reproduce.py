@@ -168,4 +168,5 @@ def write_markdown(table, path, h_mm):
     os.replace(tmp, path)
 
 if __name__ == "__main__":
-    sys.exit(main())
+    import cli
+    sys.exit(cli.run(main))

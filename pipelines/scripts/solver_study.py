@@ -179,4 +179,5 @@ def write_outputs(a, rows, Lr, Dr):
     print("solver-study: %s" % os.path.join(a.out, "study.csv"))
 
 if __name__ == "__main__":
-    sys.exit(main())
+    import cli
+    sys.exit(cli.run(main))

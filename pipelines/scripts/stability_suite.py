@@ -102,4 +102,5 @@ def main():
     return 1 if bad else 0
 
 if __name__ == "__main__":
-    sys.exit(main())
+    import cli
+    sys.exit(cli.run(main))

@@ -136,4 +136,5 @@ def main():
     return 0 if ok else 1
 
 if __name__ == "__main__":
-    sys.exit(main())
+    import cli
+    sys.exit(cli.run(main))

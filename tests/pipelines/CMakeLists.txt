@@ -27,3 +27,10 @@ set_tests_properties(pipelines_md_cost_target PROPERTIES LABELS pipelines PASS_R
 # reproduce: the table's errors and the article-minus-centre summary against a hand-made table.
 add_test(NAME pipelines_reproduce_table COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce.py)
 set_tests_properties(pipelines_reproduce_table PROPERTIES LABELS pipelines)
+
+# A pipeline script given a file that does not exist names it in one line (no traceback).
+add_test(NAME pipelines_scripts_name_a_missing_file
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/pipelines/scripts/make_scenes.py --table ${CMAKE_BINARY_DIR}/no-such-table.csv
+          --template ${CMAKE_SOURCE_DIR}/solver/scenes/taylor_92.6_fast.json --eos no.ANNp --out ${CMAKE_BINARY_DIR}/no-scenes --spacing 4e-4)
+set_tests_properties(pipelines_scripts_name_a_missing_file PROPERTIES LABELS pipelines
+  PASS_REGULAR_EXPRESSION "make_scenes.py: .*no-such-table.csv: No such file or directory" FAIL_REGULAR_EXPRESSION "Traceback")
