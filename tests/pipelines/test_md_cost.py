@@ -2,28 +2,16 @@
 """Correctness of md_cost.py's reductions (no LAMMPS): the canonical estimators of a reference run's
 samples, the blocking standard error, the local polynomial, the least-squares K, the noise measure and
 the cell naming/config. SI units. Exit status 1 on a failed check."""
-import importlib.util
 import json
 import math
 import os
-import sys
 import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-spec = importlib.util.spec_from_file_location("md_cost", os.path.join(ROOT, "pipelines", "scripts", "md_cost.py"))
-mc = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(mc)
+from script_checks import ROOT, check, finish, load_script
 
-failed = []
-
-
-def check(name, ok):
-    print(("ok   " if ok else "FAIL ") + name)
-    if not ok:
-        failed.append(name)
+mc = load_script("md_cost")
 
 
 # canonical estimators of a reference run: E = <PE>/N - E0 + 3/2 kT per mass, P = <P_vir> + N k T / V
@@ -90,4 +78,4 @@ check("reference lattice constant gives the state's density", abs(4 * base["mass
 seeds = [mc.reference_input(cfg, base, ROOT, jj, "s.txt").split("velocity all create")[1].split()[1] for jj in jobs]
 check("every reference run has its own seed", len(set(seeds)) == len(seeds))
 
-sys.exit(1 if failed else 0)
+finish()

@@ -2,26 +2,13 @@
 """Correctness of reproduce.py's table (no solver runs): errors against the article's model, the count of
 shots within the goal, and the article-minus-centre difference with its mean and spread in mm and in units
 of h. Lengths mm. Exit status 1 on a failed check."""
-import importlib.util
 import os
 import re
-import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "pipelines", "scripts"))
-spec = importlib.util.spec_from_file_location("reproduce", os.path.join(ROOT, "pipelines", "scripts", "reproduce.py"))
-rp = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(rp)
+from script_checks import check, finish, load_script
 
-failed = []
-
-
-def check(name, ok):
-    print(("ok   " if ok else "FAIL ") + name)
-    if not ok:
-        failed.append(name)
+rp = load_script("reproduce")
 
 
 def row(v, seed, Lf, Dc, Da=9.0, La=36.0):
@@ -46,6 +33,4 @@ m = re.search(r"Article - centre over the 2 shots: mean \+0\.150 mm \(\+0\.38 h\
 check("article - centre summary: mean, h units, standard deviation, range", m is not None)
 # 50: Lf exact, Df -2.2 %: outside; 90: Lf +0.83 %, Df -1.1 %: inside
 check("shots within the goal", "Shots within the goal (Lf and caliper Df): 1 of 2." in text)
-if failed:
-    print("%d failed" % len(failed))
-    sys.exit(1)
+finish()
