@@ -14,55 +14,64 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   const std::size_t n = p.n;
   if (n >= std::size_t{1} << (32 - kWindow))
     throw std::runtime_error("neighbour search: " + std::to_string(n) + " particles stored on one rank, more than a window word indexes");
-  Vec3Field x_copy = x;  // x may be our own x_at_build_
+  // the positions are kept for the displacement test; x may be x_at_build_ itself (a restart)
+  if (&x != &x_at_build_)
+    for (int d = 0; d < 3; ++d) x_at_build_[d].assign(x[d].begin(), x[d].end());
+  const Vec3Field& xb = x_at_build_;
   const double rc = 2 * p.h + skin_, rc2 = rc * rc;
-  // candidates: the owned block, then the halo (other ranks' particles; stale values elsewhere)
-  std::vector<std::uint32_t> active;
-  active.reserve(p.last - p.first + p.halo.size());
-  for (std::size_t i = p.first; i < p.last; ++i) active.push_back(static_cast<std::uint32_t>(i));
-  active.insert(active.end(), p.halo.begin(), p.halo.end());
-  double lo[3], hi[3];
-  for (int d = 0; d < 3; ++d) {
-    lo[d] = 1e300, hi[d] = -1e300;
-    for (const std::uint32_t i : active) lo[d] = std::min(lo[d], x_copy[d][i]), hi[d] = std::max(hi[d], x_copy[d][i]);
-  }
-  if (active.empty()) lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;
   // cells half the cutoff wide, searched two cells out: 42 % fewer candidates than cells of rc
   const double cs = 0.5 * rc;
   int nc[3];
-  double cells = 1;  // counted in double first: a position far off (or not finite) must not overflow an int
-  for (int d = 0; d < 3; ++d) cells *= std::isfinite(hi[d] - lo[d]) ? (hi[d] - lo[d]) / cs + 1 : 1e300;
-  if (!(cells <= 200'000'000)) throw std::runtime_error("neighbour search: particles spread over an absurd volume");
-  for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / cs) + 1);
-  const long ncells = static_cast<long>(nc[0]) * nc[1] * nc[2];
-  auto cell_of = [&](std::size_t i, int c[3]) {
-    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((x_copy[d][i] - lo[d]) / cs));
-  };
-  // counting sort of particles into cells (deterministic order), positions copied in cell order
-  // so that the candidate loop reads memory contiguously
-  const std::size_t na = active.size();
-  std::vector<std::uint32_t> cell_start(ncells + 1, 0), cell_items(na);
-  std::vector<long> cell_index(na);
-  for (std::size_t a = 0; a < na; ++a) {
-    int c[3];
-    cell_of(active[a], c);
-    cell_index[a] = (static_cast<long>(c[2]) * nc[1] + c[1]) * nc[0] + c[0];
-    ++cell_start[cell_index[a] + 1];
-  }
-  for (long c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
+  double lo[3], hi[3];
+  // counting sort of the candidates (the owned block, then the halo: other ranks' particles; stale
+  // values elsewhere) into cells, in a deterministic order; positions copied in cell order so that
+  // the candidate loop reads memory contiguously. The sort's own arrays are gone before the copies.
+  std::vector<std::uint32_t> cell_start, cell_items;
   {
+    std::vector<std::uint32_t> active;
+    active.reserve(p.last - p.first + p.halo.size());
+    for (std::size_t i = p.first; i < p.last; ++i) active.push_back(static_cast<std::uint32_t>(i));
+    active.insert(active.end(), p.halo.begin(), p.halo.end());
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = 1e300, hi[d] = -1e300;
+      for (const std::uint32_t i : active) lo[d] = std::min(lo[d], xb[d][i]), hi[d] = std::max(hi[d], xb[d][i]);
+    }
+    if (active.empty()) lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;
+    double cells = 1;  // counted in double first: a position far off (or not finite) must not overflow an int
+    for (int d = 0; d < 3; ++d) cells *= std::isfinite(hi[d] - lo[d]) ? (hi[d] - lo[d]) / cs + 1 : 1e300;
+    if (!(cells <= 200'000'000)) {
+      x_at_build_[0].clear();  // no list was built at these positions
+      throw std::runtime_error("neighbour search: particles spread over an absurd volume");
+    }
+    for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / cs) + 1);
+    const std::size_t na = active.size();
+    std::vector<std::uint32_t> cell_index(na);  // below 2e8 (above)
+    cell_start.assign(static_cast<std::size_t>(nc[0]) * nc[1] * nc[2] + 1, 0);
+    for (std::size_t a = 0; a < na; ++a) {
+      std::uint32_t c[3];
+      for (int d = 0; d < 3; ++d)
+        c[d] = static_cast<std::uint32_t>(std::min(nc[d] - 1, static_cast<int>((xb[d][active[a]] - lo[d]) / cs)));
+      cell_index[a] = (c[2] * static_cast<std::uint32_t>(nc[1]) + c[1]) * static_cast<std::uint32_t>(nc[0]) + c[0];
+      ++cell_start[cell_index[a] + 1];
+    }
+    for (std::size_t c = 0; c + 1 < cell_start.size(); ++c) cell_start[c + 1] += cell_start[c];
+    cell_items.resize(na);
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t a = 0; a < na; ++a) cell_items[fill[cell_index[a]]++] = active[a];
   }
+  auto cell_of = [&](std::size_t i, int c[3]) {
+    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((xb[d][i] - lo[d]) / cs));
+  };
+  const std::size_t na = cell_items.size();
   std::vector<double> cell_x(na), cell_y(na), cell_z(na);
   for (std::size_t k = 0; k < na; ++k)
-    cell_x[k] = x_copy[0][cell_items[k]], cell_y[k] = x_copy[1][cell_items[k]], cell_z[k] = x_copy[2][cell_items[k]];
+    cell_x[k] = xb[0][cell_items[k]], cell_y[k] = xb[1][cell_items[k]], cell_z[k] = xb[2][cell_items[k]];
   // Appends i's neighbours to out. Branch-free: every candidate is written and the count advances
   // only for a neighbour (a quarter of the candidates pass, at random: a branch would mispredict).
   auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out) {
     int c[3];
     cell_of(i, c);
-    const double xi = x_copy[0][i], yi = x_copy[1][i], zi = x_copy[2][i];
+    const double xi = xb[0][i], yi = xb[1][i], zi = xb[2][i];
     const int x0 = std::max(0, c[0] - 2), x1 = std::min(nc[0] - 1, c[0] + 2);
     for (int dz = -2; dz <= 2; ++dz)
       for (int dy = -2; dy <= 2; ++dy) {
@@ -97,49 +106,52 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
       for (std::uint64_t word = bits[w]; word; word &= word - 1)
         *o++ = base + static_cast<std::uint32_t>(64 * w + static_cast<unsigned>(std::countr_zero(word)));
   };
-  // One search per particle into a per-thread buffer, sorted, and turned into windows at once:
-  // greedy over the sorted list, each window starting at the first neighbour not yet covered. The
-  // sorted lists are transient (only the windows are kept); each thread's static chunk is one
-  // contiguous range of particles, so its windows are copied into place in one piece.
-  window_offset_.assign(n + 1, 0);  // particles other ranks own get empty lists
-  std::size_t pairs = 0;
+  // One search per particle, sorted, and turned into windows at once: greedy over the sorted list,
+  // each window starting at the first neighbour not yet covered. The sorted lists are transient (only
+  // the windows are kept); a block's windows are gathered in its thread's buffer and copied into the
+  // block's own storage, which keeps its capacity from the last build.
+  first_ = p.first, last_ = p.last;
+  const std::size_t owned = last_ - first_, nblocks = (owned + kBlock - 1) >> kBlockShift;
+  end_.resize(owned);
+  block_.resize(nblocks);
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
-#pragma omp parallel reduction(+ : pairs)
+  std::size_t pairs = 0, windows = 0;
+#pragma omp parallel reduction(+ : pairs, windows)
   {
     Scratch& s = scratch_[omp_get_thread_num()];
     std::vector<std::uint32_t>& list = s.list;
     std::vector<std::uint32_t>& words = s.words;
     std::vector<std::uint64_t>& bits = s.bits;
-    words.clear();
-    std::size_t my_first = n;
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = p.first; i < p.last; ++i) {
-      if (my_first == n) my_first = i;
-      list.clear();
-      visit(i, list);
-      sort_list(list.data(), list.data() + list.size(), bits);
-      pairs += list.size();
-      const std::size_t before = words.size();
-      const std::size_t e = list.size();
-      for (std::size_t k = 0; k < e;) {
-        const std::uint32_t j0 = list[k];
-        std::uint32_t mask = 0;
-        for (; k < e && list[k] < j0 + kWindow; ++k) mask |= 1u << (list[k] - j0);
-        words.push_back(j0 << kWindow | mask);
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < nblocks; ++b) {
+      words.clear();
+      const std::size_t k1 = std::min(owned, (b + 1) << kBlockShift);
+      for (std::size_t k = b << kBlockShift; k < k1; ++k) {
+        list.clear();
+        visit(first_ + k, list);
+        sort_list(list.data(), list.data() + list.size(), bits);
+        pairs += list.size();
+        const std::size_t e = list.size();
+        for (std::size_t q = 0; q < e;) {
+          const std::uint32_t j0 = list[q];
+          std::uint32_t mask = 0;
+          for (; q < e && list[q] < j0 + kWindow; ++q) mask |= 1u << (list[q] - j0);
+          words.push_back(j0 << kWindow | mask);
+        }
+        end_[k] = static_cast<std::uint32_t>(words.size());
       }
-      window_offset_[i + 1] = static_cast<std::uint32_t>(words.size() - before);
+      block_[b].assign(words.begin(), words.end());
+      windows += words.size();
     }
-#pragma omp barrier
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < n; ++i) window_offset_[i + 1] += window_offset_[i];
-      window_.resize(window_offset_[n]);
-    }
-    if (my_first != n) std::copy(words.begin(), words.end(), window_.begin() + window_offset_[my_first]);
   }
-  pairs_ = pairs;
-  x_at_build_ = std::move(x_copy);
+  pairs_ = pairs, windows_ = windows;
   ++builds_;
+}
+
+std::size_t NeighbourList::list_bytes() const {
+  std::size_t b = 4 * end_.capacity() + sizeof(std::vector<std::uint32_t>) * block_.capacity();
+  for (const auto& v : block_) b += 4 * v.capacity();
+  return b;
 }
 
 namespace {
@@ -173,9 +185,10 @@ bool NeighbourList::moved(const Particles& p, const double c[3]) const {
 
 std::vector<std::uint32_t> NeighbourList::neighbours(std::size_t i) const {
   std::vector<std::uint32_t> out;
-  for (std::uint32_t w = window_begin(i); w < window_end(i); ++w)
+  const Windows ws = windows_of(i);
+  for (const std::uint32_t* w = ws.begin; w != ws.end; ++w)
     for (int l = 0; l < kWindow; ++l)
-      if ((window_mask(window_[w]) >> l) & 1) out.push_back(window_first(window_[w]) + static_cast<std::uint32_t>(l));
+      if ((window_mask(*w) >> l) & 1) out.push_back(window_first(*w) + static_cast<std::uint32_t>(l));
   return out;
 }
 

@@ -60,27 +60,38 @@ class NeighbourList {
   // sums read the windows)
   std::vector<std::uint32_t> neighbours(std::size_t i) const;
   std::size_t pairs() const { return pairs_; }  // listed (i, j), both directions
-  std::uint32_t window_begin(std::size_t i) const { return window_offset_[i]; }
-  std::uint32_t window_end(std::size_t i) const { return window_offset_[i + 1]; }
-  const std::uint32_t* window_words() const { return window_.data(); }
+  // i's windows, [begin, end); empty for a particle this rank does not own
+  struct Windows {
+    const std::uint32_t* begin;
+    const std::uint32_t* end;
+  };
+  Windows windows_of(std::size_t i) const {
+    if (i < first_ || i >= last_) return {nullptr, nullptr};
+    const std::size_t k = i - first_;
+    const std::uint32_t* base = block_[k >> kBlockShift].data();
+    return {base + ((k & (kBlock - 1)) ? end_[k - 1] : 0), base + end_[k]};
+  }
   static std::uint32_t window_first(std::uint32_t word) { return word >> kWindow; }
   static unsigned window_mask(std::uint32_t word) { return word & ((1u << kWindow) - 1); }
-  std::size_t windows() const { return window_.size(); }
+  std::size_t windows() const { return windows_; }
   long builds() const { return builds_; }
   // bytes held by the lists (windows and their offsets; not the build positions)
-  std::size_t list_bytes() const {
-    return 4 * (window_offset_.capacity() + window_.capacity());
-  }
+  std::size_t list_bytes() const;
   double skin() const { return skin_; }
 
  private:
+  // The windows are stored in blocks of kBlock owned particles, each block one allocation that the
+  // build fills in place and the next build reuses: no per-thread copy of the whole list exists at
+  // any time (it doubled the list's memory), and blocks are built in any order by any thread.
+  static constexpr int kBlockShift = 10;
+  static constexpr std::size_t kBlock = std::size_t{1} << kBlockShift;
   double skin_;
-  std::size_t pairs_ = 0;
-  std::vector<std::uint32_t> window_offset_, window_;
+  std::size_t pairs_ = 0, windows_ = 0, first_ = 0, last_ = 0;
+  std::vector<std::vector<std::uint32_t>> block_;
+  std::vector<std::uint32_t> end_;  // per owned particle: where its windows end in its block
   Vec3Field x_at_build_;
   long builds_ = 0;
-  // Each thread's search buffers, kept between builds: a fresh window buffer grown by push_back at
-  // every build cost more than the search itself (its reallocations and first-touch page faults).
+  // Each thread's search buffers (one particle's list, one block's windows), kept between builds.
   struct Scratch {
     std::vector<std::uint32_t> list, words;
     std::vector<std::uint64_t> bits;

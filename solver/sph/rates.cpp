@@ -94,7 +94,6 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   const double *const RHO = pd[F::rho], *const PP = pd[F::P], *const CC = pd[F::c], *const IR = pd[F::inv_rho];
   const double* TT[NT];
   for (int q = 0; q < NT; ++q) TT[q] = pd[F::T0 + q];
-  const std::uint32_t* words = nl.window_words();
   // lane_on[mask]: 1 in the lanes whose bit is set in a window's mask, 0 elsewhere
   V lane_on[1 << W];
   for (int b = 0; b < (1 << W); ++b) lane_on[b] = V([b](auto l) { return (b >> l) & 1 ? 1.0 : 0.0; });
@@ -107,11 +106,11 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     V drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
     V L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
     V G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
-    const std::uint32_t wb = nl.window_begin(i), we = nl.window_end(i);
-    for (std::uint32_t w = wb; w < we; ++w) {
-      const std::uint32_t j = NeighbourList::window_first(words[w]);
+    const NeighbourList::Windows ws = nl.windows_of(i);
+    for (const std::uint32_t* w = ws.begin; w != ws.end; ++w) {
+      const std::uint32_t j = NeighbourList::window_first(*w);
       const auto load = [j](const double* f) { return simd::load<W>(f + j); };
-      const M listed = lane_on[NeighbourList::window_mask(words[w])] != 0;
+      const M listed = lane_on[NeighbourList::window_mask(*w)] != 0;
       const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
       // lanes that are not neighbours (the particle itself, say) get f = 0
       const V r2 = simd::select(!listed, V(4 * rmax2), dx * dx + dy * dy + dz * dz);

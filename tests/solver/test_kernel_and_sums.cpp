@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -135,6 +136,44 @@ TEST(SphSums, NeighbourListHoldsEveryPairWithinTheSupport) {
   EXPECT_FALSE(nl.update(p));
   p.x[1][7] += 0.2 * h;
   EXPECT_TRUE(nl.update(p));
+}
+
+// The lists are stored in blocks of owned particles filled by whichever thread gets them: every owned
+// particle's list must be exactly its neighbours in ascending order, for any thread count, with only
+// part of the particles owned and the rest offered as halo candidates.
+TEST(SphSums, NeighbourListsAreExactPerParticleForAnyThreadCountAndOwnedRange) {
+  const double h = 1e-3, rc = 2.3 * h;
+  Particles p = block(h);
+  ASSERT_GT(p.n, 3000u);  // several storage blocks
+  p.first = 700, p.last = p.n - 500;
+  p.halo.clear();
+  for (std::size_t i = 0; i < p.n; ++i)
+    if (i < p.first || i >= p.last) p.halo.push_back(static_cast<std::uint32_t>(i));
+  const int threads = omp_get_max_threads();
+  for (const int t : {1, 2, 3}) {
+    omp_set_num_threads(t);
+    NeighbourList nl(0.3 * h);
+    nl.build(p);
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      std::vector<std::uint32_t> brute;
+      if (i >= p.first && i < p.last)
+        for (std::size_t j = 0; j < p.n; ++j) {
+          const double dx = p.x[0][i] - p.x[0][j], dy = p.x[1][i] - p.x[1][j], dz = p.x[2][i] - p.x[2][j];
+          if (j != i && dx * dx + dy * dy + dz * dz < rc * rc) brute.push_back(static_cast<std::uint32_t>(j));
+        }
+      pairs += brute.size();
+      ASSERT_EQ(nl.neighbours(i), brute) << "particle " << i << ", " << t << " thread(s)";
+    }
+    EXPECT_EQ(nl.pairs(), pairs);
+    // a rebuild reuses the blocks and gives the same lists
+    p.x[2][p.first + 3] += 0.2 * h;
+    EXPECT_TRUE(nl.update(p));
+    p.x[2][p.first + 3] -= 0.2 * h;
+    EXPECT_TRUE(nl.update(p));
+    EXPECT_EQ(nl.pairs(), pairs);
+  }
+  omp_set_num_threads(threads);
 }
 
 namespace {
