@@ -5,7 +5,8 @@
 #   make -C pipelines PRESET=default all      # the README's main job
 #   make -C pipelines md | train | eos-check  # one stage (and what it needs)
 #   make -C pipelines calibrate               # A_I sweep over all shots (CAL_PARAMS, CAL_HOLDOUT, CAL_SEEDS)
-#   make -C pipelines calibrate-production    # the same at h = 0.4 mm, 3 seeds, with the reading choices (hours)
+#   make -C pipelines calibrate-readings      # A_I x the rho_I(0) reading at h = 0.8 mm, shipped EOS (about 40 min)
+#   make -C pipelines calibrate-production    # A_I about the best reading at h = 0.4 mm, 3 seeds, shipped EOS (hours)
 #   make -C pipelines solver-study            # error against run time of the solver (hours)
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
 #   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
@@ -79,8 +80,10 @@ endif
 SHOT_SUMMARIES := $(foreach s,$(SHOT_NAMES),$(RUN)/shots/$(s)/summary.json)
 SHOTS := $(RUN)/shots/results.csv
 CAL   := $(RUN)/calibration/best.json
+# the EOS the calibration runs on: the pipeline's own (calibrate-readings and calibrate-production: the shipped one)
+CAL_EOS ?= $(EOS)
 
-.PHONY: all md train eos-check shots calibrate calibrate-production solver-study stability-suite reproduce profiles verify verify-face weak-scaling md-cost report clean-report clean-all
+.PHONY: all md train eos-check shots calibrate calibrate-readings calibrate-production solver-study stability-suite reproduce profiles verify verify-face weak-scaling md-cost report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -129,20 +132,27 @@ $(SHOTS): $(SHOT_SUMMARIES) $(ROOT)/pipelines/scripts/collect_shots.py
 
 # A_I (and whatever else CAL_PARAMS names) against all nine shots; two held out of the choice.
 calibrate: $(CAL)
-$(CAL): $(EOS) $(TABLE) $(SOLVER_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/calibrate.py $(ROOT)/pipelines/scripts/sweep.py
+$(CAL): $(CAL_EOS) $(TABLE) $(SOLVER_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelines/scripts/calibrate.py $(ROOT)/pipelines/scripts/sweep.py
 	@mkdir -p $(@D)
 	@echo "== calibrate: $(CAL_PARAMS), held out $(CAL_HOLDOUT), spacing $(CAL_SPACING) m (log: $(@D)/calibrate.log)"
-	@$(PYTHON) $(ROOT)/pipelines/scripts/calibrate.py --table $(TABLE) --template $(SOLVER_TEMPLATE) --eos $(EOS) \
+	@$(PYTHON) $(ROOT)/pipelines/scripts/calibrate.py --table $(TABLE) --template $(SOLVER_TEMPLATE) --eos $(CAL_EOS) \
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacing $(CAL_SPACING) $(foreach p,$(CAL_PARAMS),--param $(p)) \
 	  --hold-out $(CAL_HOLDOUT) --seeds $(CAL_SEEDS) --diameter $(CAL_DIAMETER) --cv-k $(CAL_CV_K) \
 	  --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== calibrate FAILED: see $(@D)/calibrate.log"; exit 1; }
 
-# The calibration at the production resolution with three seeds and the reading choices swept beside A_I
-# (hours on 2 cores; not part of `all`): into $(RUN)/calibration-production/.
+# The reading choices beside A_I on the shipped EOS at h = 0.8 mm (about 40 min on 2 cores), then A_I about the
+# best reading at the production resolution h = 0.4 mm (about 35 min per A_I value and seed on 2 cores); neither is
+# part of `all`. CAL_PROD_SEEDS can grow from 1 to 1,2,3: finished runs are kept.
+CAL_READINGS_PARAMS ?= A_I=1,2,3,4,6,8 rhoI0_per_system=true,false
+CAL_PROD_PARAMS ?= A_I=3,3.5,2.5 rhoI0_per_system=true
+CAL_PROD_SEEDS ?= 1,2,3
+calibrate-readings:
+	@$(MAKE) --no-print-directory calibrate CAL=$(RUN)/calibration-readings/best.json CAL_SPACING=8.0e-4 CAL_SEEDS=1 \
+	  CAL_EOS=$(STUDY_EOS) CAL_PARAMS="$(CAL_READINGS_PARAMS)" CAL_DIAMETER=caliper
 calibrate-production:
-	@$(MAKE) --no-print-directory calibrate CAL=$(RUN)/calibration-production/best.json CAL_SPACING=4.0e-4 CAL_SEEDS=1,2,3 \
-	  CAL_PARAMS="A_I=1,2,3,4,5,6 rhoI0_per_system=true,false" CAL_DIAMETER=$(CAL_DIAMETER)
+	@$(MAKE) --no-print-directory calibrate CAL=$(RUN)/calibration-production/best.json CAL_SPACING=4.0e-4 \
+	  CAL_SEEDS=$(CAL_PROD_SEEDS) CAL_EOS=$(STUDY_EOS) CAL_PARAMS="$(CAL_PROD_PARAMS)" CAL_DIAMETER=caliper
 
 # Not part of `all` (hours on 2 cores); the report shows its result when it exists, else the
 # shipped one (bench/results/solver_study/).

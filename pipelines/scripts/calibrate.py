@@ -103,8 +103,9 @@ def main():
                     sweep.set_key(s, PARAMS[n][0], v)
                 s["output"] = {"timeseries_every_steps": 500, "snapshot_every_s": 0, "checkpoint_every_s": 0,
                                "progress_every_s": 600}
-                # one seed keeps the folder names of a single-seed sweep (its runs are reused)
-                d = os.path.join(a.out, tag, "v" + r["velocity_m_s"], *([] if seeds == [1] else ["seed%d" % seed]))
+                # seed 1 runs in the shot's folder, others beside it: a sweep grown from one seed to several
+                # reuses the runs it has
+                d = os.path.join(a.out, tag, "v" + r["velocity_m_s"], *([] if seed == 1 else ["seed%d" % seed]))
                 p = sweep.write_scene(s, d)
                 runs.append((p, d))
                 index.append((vals, r, seed))
