@@ -81,8 +81,9 @@ class NeighbourList {
 
  private:
   // The windows are stored in blocks of kBlock owned particles, each block one allocation that the
-  // build fills in place and the next build reuses: no per-thread copy of the whole list exists at
-  // any time (it doubled the list's memory), and blocks are built in any order by any thread.
+  // build fills in place and the next build reuses: the list is held once (no per-thread copy of it
+  // exists at any time, so memory per rank stays the arrays plus a few MB), and blocks can be built
+  // in any order by any thread.
   static constexpr int kBlockShift = 10;
   static constexpr std::size_t kBlock = std::size_t{1} << kBlockShift;
   double skin_;
