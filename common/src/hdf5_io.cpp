@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <mutex>
+#include <system_error>
 
 #include "annsph/common/error.hpp"
 #include "hdf5_checks.hpp"
@@ -37,7 +38,8 @@ void File::fail(const std::string& obj, const std::string& what) const {
 
 File File::open_read(const std::string& path) {
   silence_hdf5();
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": " + (ec ? ec.message() : std::string("no such file")));
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) throw InputError(path + ": not a readable HDF5 file");
   return File(Handle(id, H5Fclose), path);

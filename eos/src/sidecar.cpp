@@ -1,6 +1,7 @@
 #include "annsph/eos/sidecar.hpp"
 
 #include <filesystem>
+#include <system_error>
 
 #include "annsph/common/atomic_file.hpp"
 #include "annsph/common/error.hpp"
@@ -46,7 +47,8 @@ Sidecar sidecar_from_json(const json& j, const std::string& name) {
 
 std::optional<Sidecar> read_sidecar_if_present(const std::string& eos_path) {
   const std::string p = sidecar_path(eos_path);
-  if (!std::filesystem::exists(p)) return std::nullopt;
+  std::error_code ec;  // a name the system refuses is no sidecar; the EOS file's own open reports it
+  if (!std::filesystem::exists(p, ec)) return std::nullopt;
   return sidecar_from_json(JsonReader::parse_file(p), p);
 }
 

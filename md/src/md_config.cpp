@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <system_error>
 
 #include "annsph/common/error.hpp"
 #include "annsph/common/json_reader.hpp"
@@ -21,8 +22,10 @@ std::string resolve_potential(const std::string& file, const std::string& base_d
   std::vector<fs::path> candidates{fs::path(file), fs::path(base_dir) / file};
   if (const char* env = std::getenv("LAMMPS_POTENTIALS")) candidates.push_back(fs::path(env) / file);
   candidates.push_back(fs::path("/usr/share/lammps/potentials") / file);
+  // the overloads with an error code: a name the system refuses (too long, say) is a file not found
+  std::error_code ec;
   for (const auto& c : candidates)
-    if (fs::is_regular_file(c)) return fs::absolute(c).lexically_normal().string();
+    if (fs::is_regular_file(c, ec)) return fs::absolute(c).lexically_normal().string();
   r.fail("file", "an existing potential file (looked as given, beside the config, in $LAMMPS_POTENTIALS and "
                  "/usr/share/lammps/potentials)");
 }

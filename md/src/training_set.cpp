@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iterator>
+#include <system_error>
 #include <utility>
 
 #include "annsph/common/atomic_file.hpp"
@@ -62,7 +63,8 @@ void write_part(const std::string& path, const RunKey& key, const Curve& c, cons
 }
 
 bool part_is_current(const std::string& path, const std::string& hash) {
-  if (!std::filesystem::exists(path)) return false;
+  std::error_code ec;  // a name the system refuses is no finished part; writing it reports the name
+  if (!std::filesystem::exists(path, ec)) return false;
   const auto f = h5::File::open_read(path);
   if (f.attr_string("/", "config_hash") != hash)
     throw InputError(path + ": made by a different config; use --force to recompute, or another --out");

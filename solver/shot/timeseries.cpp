@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include "annsph/common/atomic_file.hpp"
 
@@ -34,7 +35,8 @@ void drop_rows_from(const std::string& path, double t) {
 Timeseries::Timeseries(const std::string& dir, bool writer, bool resumed, double resumed_at) : writer_(writer) {
   if (!writer_) return;
   const std::string path = (fs::path(dir) / "timeseries.csv").string();
-  if (resumed && fs::exists(path)) drop_rows_from(path, resumed_at);
+  std::error_code ec;
+  if (resumed && fs::exists(path, ec)) drop_rows_from(path, resumed_at);
   out_ = open_output_stream(path, resumed);
   if (!resumed)
     *out_ << "time_s,kinetic_energy_J,internal_energy_J,length_m,face_diameter_m,max_von_mises_Pa,max_temperature_K\n";

@@ -1,6 +1,7 @@
 #include "eos_config.hpp"
 
 #include <filesystem>
+#include <system_error>
 
 namespace annsph::material {
 namespace fs = std::filesystem;
@@ -10,7 +11,8 @@ AnnEosConfig parse_ann_eos(const JsonReader& e, const std::string& base_dir) {
   AnnEosConfig c;
   const fs::path f = e.string("file");
   const fs::path full = f.is_absolute() ? f : fs::path(base_dir) / f;
-  if (!fs::is_regular_file(full)) e.fail("file", "an existing EOS file (relative paths are relative to the scene)");
+  std::error_code ec;  // a name the system refuses (too long, say) is a file not found, not an exception
+  if (!fs::is_regular_file(full, ec)) e.fail("file", "an existing EOS file (relative paths are relative to the scene)");
   c.file = full.lexically_normal().string();
   c.policy = eos::parse_range_policy(e.one_of("policy", {"error", "warn", "clamp"}, "warn"));
   return c;
