@@ -26,6 +26,9 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   // counting sort of the candidates (the owned block, then the halo: other ranks' particles; stale
   // values elsewhere) into cells, in a deterministic order; positions copied in cell order so that
   // the candidate loop reads memory contiguously. The sort's own arrays are gone before the copies.
+  auto cell_of = [&](std::size_t i, int c[3]) {
+    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((xb[d][i] - lo[d]) / cs));
+  };
   std::vector<std::uint32_t> cell_start, cell_items;
   {
     std::vector<std::uint32_t> active;
@@ -48,10 +51,9 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     std::vector<std::uint32_t> cell_index(na);  // below 2e8 (above)
     cell_start.assign(static_cast<std::size_t>(nc[0]) * nc[1] * nc[2] + 1, 0);
     for (std::size_t a = 0; a < na; ++a) {
-      std::uint32_t c[3];
-      for (int d = 0; d < 3; ++d)
-        c[d] = static_cast<std::uint32_t>(std::min(nc[d] - 1, static_cast<int>((xb[d][active[a]] - lo[d]) / cs)));
-      cell_index[a] = (c[2] * static_cast<std::uint32_t>(nc[1]) + c[1]) * static_cast<std::uint32_t>(nc[0]) + c[0];
+      int c[3];
+      cell_of(active[a], c);
+      cell_index[a] = static_cast<std::uint32_t>((c[2] * nc[1] + c[1]) * nc[0] + c[0]);
       ++cell_start[cell_index[a] + 1];
     }
     for (std::size_t c = 0; c + 1 < cell_start.size(); ++c) cell_start[c + 1] += cell_start[c];
@@ -59,9 +61,6 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t a = 0; a < na; ++a) cell_items[fill[cell_index[a]]++] = active[a];
   }
-  auto cell_of = [&](std::size_t i, int c[3]) {
-    for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, static_cast<int>((xb[d][i] - lo[d]) / cs));
-  };
   const std::size_t na = cell_items.size();
   std::vector<double> cell_x(na), cell_y(na), cell_z(na);
   for (std::size_t k = 0; k < na; ++k)
