@@ -55,6 +55,11 @@ if [[ " $STEPS " == *" test "* ]]; then
   phase_end test
 fi
 
+# libhdf5 asks malloc for what a damaged size field says (gigabytes) before it can check that size
+# against the file: virtual memory, not a failure (production overcommits, and the read that follows
+# fails with an error). libFuzzer would report any single malloc above rss_limit_mb; the resident
+# limit (rss_limit_mb) still bounds what an input really uses.
+MALLOC_LIMIT_MB=65536
 status=0
 if [[ " $STEPS " == *" fuzz "* ]]; then
   phase "fuzz ($FUZZ_SECONDS s per target, $JOBS at a time)"
@@ -62,7 +67,8 @@ if [[ " $STEPS " == *" fuzz "* ]]; then
     local exe="$1" name="${1##*/fuzz_}"
     local seeds="tests/fuzz/corpus/$name" work="build-asan/fuzz-corpus/$name"
     mkdir -p "$work"
-    if "$exe" -seed="$FUZZ_SEED" -max_total_time="$FUZZ_SECONDS" -max_len=131072 -rss_limit_mb=2048 -print_final_stats=1 \
+    if "$exe" -seed="$FUZZ_SEED" -max_total_time="$FUZZ_SECONDS" -max_len=131072 -rss_limit_mb=2048 \
+         -malloc_limit_mb="$MALLOC_LIMIT_MB" -print_final_stats=1 \
          -artifact_prefix="$seeds/" "$work" "$seeds" > "build-asan/fuzz-$name.log" 2>&1; then
       echo "fuzz: $name: no finding, $(grep -E '^stat::number_of_executed_units' "build-asan/fuzz-$name.log" | awk '{print $2}') runs"
     else
@@ -72,7 +78,7 @@ if [[ " $STEPS " == *" fuzz "* ]]; then
     fi
   }
   export -f fuzz_one
-  export FUZZ_SECONDS FUZZ_SEED
+  export FUZZ_SECONDS FUZZ_SEED MALLOC_LIMIT_MB
   ls build-asan/bin/fuzz_* | grep -v '/fuzz_replay_' | xargs -P "$JOBS" -I{} bash -c 'fuzz_one {}' || status=1
   phase_end fuzz
 fi

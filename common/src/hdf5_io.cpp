@@ -1,6 +1,7 @@
 #include "annsph/common/hdf5_io.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <system_error>
 
@@ -14,6 +15,22 @@ namespace {
 void silence_hdf5() {
   static std::once_flag once;
   std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+// The oldest format whose metadata all carry checksums (HDF5 1.8's: superblock 2, object headers 2).
+Handle checksummed_access() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  return fapl;
+}
+
+// The superblock version, read from the file's first bytes before libhdf5 decodes anything; -1 when
+// the file does not start with HDF5's signature (a user block would move it: our files have none).
+int superblock_version(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[9] = {};
+  if (!in.read(head, sizeof head) || std::string(head, 8) != "\x89HDF\r\n\x1a\n") return -1;
+  return static_cast<unsigned char>(head[8]);
 }
 
 }  // namespace
@@ -36,10 +53,18 @@ void File::fail(const std::string& obj, const std::string& what) const {
   throw InputError(path_ + ": " + obj + ": " + what);
 }
 
-File File::open_read(const std::string& path) {
+File File::open_read(const std::string& path, Metadata accept) {
   silence_hdf5();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": " + (ec ? ec.message() : std::string("no such file")));
+  if (accept == Metadata::checksummed) {
+    const int version = superblock_version(path);
+    if (version < 0) throw InputError(path + ": not an HDF5 file (no HDF5 signature at its start)");
+    if (version < 2)
+      throw InputError(path + ": HDF5 superblock version " + std::to_string(version) +
+                       ", whose metadata carry no checksums: expected a file written by annsph (version 2 or "
+                       "later), so that damage is detected rather than decoded");
+  }
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) throw InputError(path + ": not a readable HDF5 file");
   return File(Handle(id, H5Fclose), path);
@@ -54,7 +79,8 @@ File File::open_rw(const std::string& path) {
 
 File File::create(const std::string& path) {
   silence_hdf5();
-  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const Handle fapl = checksummed_access();
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
   if (id < 0) throw InputError(path + ": cannot create HDF5 file");
   return File(Handle(id, H5Fclose), path);
 }
@@ -62,7 +88,7 @@ File File::create(const std::string& path) {
 #ifdef H5_HAVE_PARALLEL
 File File::create(const std::string& path, MPI_Comm comm) {
   silence_hdf5();
-  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  Handle fapl = checksummed_access();
   H5Pset_fapl_mpio(fapl.id(), comm, MPI_INFO_NULL);
   // metadata written once, by one process, instead of by each (HDF5's collective metadata writes)
   H5Pset_coll_metadata_write(fapl.id(), true);
@@ -256,7 +282,11 @@ void File::set_attr(const std::string& obj, const std::string& name, double valu
 }
 
 bool File::has_attr(const std::string& obj, const std::string& name) const {
-  return exists(obj) && H5Aexists_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+  if (!exists(obj)) return false;
+  // HDF5 verifies an object header's checksum when it first reads it, which for the root group is here
+  const htri_t found = H5Aexists_by_name(id(), obj.c_str(), name.c_str(), H5P_DEFAULT);
+  if (found < 0) fail(obj, "its attributes cannot be read (damaged metadata: HDF5 refused its checksum or structure)");
+  return found > 0;
 }
 
 std::string File::attr_string(const std::string& obj, const std::string& name) const {

@@ -142,7 +142,7 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
 }
 
 CheckpointRecord read_checkpoint_record(const std::string& path) {
-  const auto f = h5::File::open_read(path);
+  const auto f = h5::File::open_read(path, h5::Metadata::checksummed);
   CheckpointRecord r;
   const double n = f.attr_double("/", "particles");
   if (!(n >= 0 && n < 9e15)) throw InputError(path + ": attribute /particles: expected a particle count");
@@ -158,7 +158,7 @@ CheckpointRecord read_checkpoint_record(const std::string& path) {
 
 run::RunState read_checkpoint(const std::string& path, const OwnedParticles& stored, sph::Particles& p,
                               material::Material& m) {
-  const auto f = h5::File::open_read(path);
+  const auto f = h5::File::open_read(path, h5::Metadata::checksummed);
   const CheckpointRecord r = read_checkpoint_record(path);
   if (r.particles != p.total || r.material != m.name())
     throw InputError(path + ": checkpoint was written for another scene: " + std::to_string(r.particles) + " " +

@@ -39,7 +39,7 @@ test::CommandResult run_sph(const fs::path& scene, const fs::path& out, const st
   return test::run(std::string(SPH_TAYLOR_EXE) + " --scene " + scene.string() + " --out " + out.string() + extra);
 }
 std::string text(const fs::path& f) {
-  std::ifstream in(f);
+  std::ifstream in(f, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 json summary(const fs::path& out) {
@@ -226,6 +226,49 @@ TEST(SphTaylorRestart, ACorruptCheckpointIsAnErrorNamingTheFileAndDataset) {
   r = run_sph(later, dir / "garbage", " --restart");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("garbage/checkpoint.h5"), std::string::npos) << r.output;
+}
+
+// libhdf5 1.10.8 decodes a file's metadata before any check of ours and trusts the sizes it finds
+// (tests/fuzz/findings/README.md). A checkpoint's metadata carry checksums, so damage is refused by
+// HDF5's own verification; a file without them (superblock version 0 or 1) is refused unread.
+TEST(SphTaylorRestart, ACheckpointsMetadataCarryChecksumsAndOneWithoutIsRefusedUnread) {
+  const auto dir = test::temp_dir("restart_checksums");
+  ASSERT_EQ(run_sph(write_scene(dir, "s.json", shot_scene(1e-6)), dir / "good").code, 0);
+  const auto later = write_scene(dir, "later.json", shot_scene(2e-6));
+  const std::string good = text(dir / "good/checkpoint.h5");
+  ASSERT_GT(good.size(), 9u);
+  EXPECT_GE(static_cast<unsigned char>(good[8]), 2) << "superblock version";
+  ASSERT_NE(good.find("OHDR"), std::string::npos) << "version-2 object headers";
+
+  {  // one damaged byte in the root group's header: HDF5's checksum refuses it before decoding it
+    std::string damaged = good;
+    const auto at = damaged.find("OHDR");
+    damaged[at + 12] = static_cast<char>(damaged[at + 12] ^ 0x5a);
+    fs::create_directories(dir / "damaged");
+    std::ofstream(dir / "damaged/checkpoint.h5", std::ios::binary) << damaged;
+    const auto r = run_sph(later, dir / "damaged", " --restart");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("damaged/checkpoint.h5: /: its attributes cannot be read (damaged metadata"),
+              std::string::npos)
+        << r.output;
+  }
+  {  // the same content in HDF5's oldest format (no checksums)
+    fs::create_directories(dir / "old");
+    const auto old = dir / "old/checkpoint.h5";
+    const hid_t src = H5Fopen((dir / "good/checkpoint.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t f = H5Fcreate(old.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(src, 0);
+    ASSERT_GE(f, 0);
+    EXPECT_GE(H5Ocopy(src, "/x_z", f, "/x_z", H5P_DEFAULT, H5P_DEFAULT), 0);
+    H5Fclose(f);
+    H5Fclose(src);
+    EXPECT_EQ(static_cast<unsigned char>(text(old)[8]), 0);
+    const auto r = run_sph(later, dir / "old", " --restart");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("old/checkpoint.h5: HDF5 superblock version 0, whose metadata carry no checksums"),
+              std::string::npos)
+        << r.output;
+  }
 }
 
 TEST(SphTaylorRestart, FarAwayFinitePositionsAreAnErrorNotACrash) {

@@ -30,11 +30,21 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
+// What a reader accepts of a file's metadata. libhdf5 decodes a file's metadata before any check of
+// ours can run, and 1.10.8 (Debian 12) trusts the sizes it finds there (its attribute decoder reads
+// past a damaged message: HDF5 issues #1368 and #2529, fixed in 1.14.1 by PR #2749). Files we create
+// carry checksums on all their metadata (format of HDF5 1.8 and later), which HDF5 verifies before
+// it decodes a header; a reader of our own files (checkpoints) can insist on them, so that a damaged
+// file is refused, not decoded.
+enum class Metadata { any, checksummed };
+
 class File {
  public:
-  static File open_read(const std::string& path);
+  static File open_read(const std::string& path, Metadata accept = Metadata::any);
   static File open_rw(const std::string& path);
-  static File create(const std::string& path);  // truncates: callers write to a temp path
+  // Truncates: callers write to a temp path. Metadata with checksums (superblock version 2 or
+  // later, object header version 2); readable by HDF5 1.8 and later.
+  static File create(const std::string& path);
 #ifdef H5_HAVE_PARALLEL
   // Collective over comm (MPI-IO): every rank then makes every group, dataset and attribute call
   // with the same arguments; dataset contents are written by selection (H5Dwrite with the
