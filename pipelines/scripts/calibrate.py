@@ -56,6 +56,36 @@ def stats(rs):
 def objective(st):
     return st["mean_abs_err_dL"] + st["mean_abs_err_eps"]
 
+def included_rows(path, names, seeds, spacing, diameter, rows):
+    """(vals, table row, seed, Lf, Df) of an earlier sweep's calibration.csv, for the sets over `names`."""
+    with open(path) as f:
+        head = f.readline()
+        body = list(csv.DictReader(f))
+    words = head.split()
+    try:
+        sp, di = float(words[words.index("spacing") + 1]), words[words.index("estimator") + 1].rstrip(";")
+    except (ValueError, IndexError):
+        raise ValueError("line 1: expected the comment calibrate.py writes (spacing, diameter estimator)")
+    if abs(sp - spacing) > 1e-12 or di != diameter:
+        raise ValueError("spacing %g m, diameter %s: this sweep is at %g m, %s" % (sp, di, spacing, diameter))
+    by_v = {float(r["velocity_m_s"]): r for r in rows}
+    fixed = {"velocity_m_s", "seed", "held_out", "Lf_mm", "Df_mm", "err_L", "err_D", "err_dL", "err_eps"}
+    out = []
+    for i, x in enumerate(body, start=3):
+        value = lambda t: {"True": True, "False": False}.get(t, parse_value(t))
+        other = [k for k in x if k not in fixed and k not in names]
+        for k in other:
+            if k not in PARAMS:
+                raise ValueError("line %d: column %s is not a calibratable key" % (i, k))
+            if value(x[k]) != PARAMS[k][1]:
+                raise ValueError("line %d: %s = %s, which this sweep neither sweeps nor leaves at Table 1's %s" % (
+                    i, k, x[k], PARAMS[k][1]))
+        vals = tuple(value(x[n]) if n in x else PARAMS[n][1] for n in names)
+        seed, v = int(x["seed"]), float(x["velocity_m_s"])
+        if seed in seeds and v in by_v:
+            out.append((vals, by_v[v], seed, float(x["Lf_mm"]), float(x["Df_mm"])))
+    return out
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--table", required=True)
@@ -71,6 +101,10 @@ def main():
                     help="face-diameter estimator used for Df (solver/measure/footprint.hpp)")
     ap.add_argument("--hold-out", default="48.5,87.0", help="impact velocities (m/s) kept out of the final choice")
     ap.add_argument("--cv-k", type=int, default=1, help="leave-k-out cross-validation over the shots (0: none)")
+    ap.add_argument("--include", action="append", default=[],
+                    help="calibration.csv of an earlier sweep at the same spacing and diameter estimator: its sets "
+                         "join the choice and the cross-validation without being run again (a key it lacks has "
+                         "Table 1's value)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
     if not a.param:
@@ -123,6 +157,26 @@ def main():
         row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
         table.append(row)
         per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
+    ran = {(vals, float(r["velocity_m_s"]), seed) for vals, r, seed in index}
+    for path in a.include:
+        try:
+            added = included_rows(path, names, seeds, a.spacing, a.diameter, rows)
+        except ValueError as e:
+            ap.error("--include %s: %s" % (path, e))
+        for vals, r, seed, Lf, Df in added:
+            v = float(r["velocity_m_s"])
+            if (vals, v, seed) in ran:
+                continue  # this sweep ran it: its own run is used
+            if vals not in sets:
+                sets.append(vals)
+            row = dict(zip(names, vals))
+            row.update({"velocity_m_s": v, "seed": seed, "held_out": int(v in held), "Lf_mm": Lf, "Df_mm": Df})
+            row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
+            table.append(row)
+            per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
+    incomplete = [vals for vals in sets if len(per_shot.get(vals, {})) != len(rows)]
+    if incomplete:
+        ap.error("sets without all %d shots (an --include lacks some): %s" % (len(rows), incomplete))
     # per set: one row per shot, Lf and Df averaged over the seeds, with their spread
     shots_of = {}
     for vals, by_v in per_shot.items():

@@ -34,3 +34,7 @@ add_test(NAME pipelines_scripts_name_a_missing_file
           --template ${CMAKE_SOURCE_DIR}/solver/scenes/taylor_92.6_fast.json --eos no.ANNp --out ${CMAKE_BINARY_DIR}/no-scenes --spacing 4e-4)
 set_tests_properties(pipelines_scripts_name_a_missing_file PROPERTIES LABELS pipelines
   PASS_REGULAR_EXPRESSION "make_scenes.py: .*no-such-table.csv: No such file or directory" FAIL_REGULAR_EXPRESSION "Traceback")
+
+# calibrate.py --include: an earlier sweep's rows join the choice; another spacing or estimator is refused.
+add_test(NAME pipelines_calibrate_include COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_include.py)
+set_tests_properties(pipelines_calibrate_include PROPERTIES LABELS pipelines)
