@@ -102,9 +102,9 @@ def main():
     ap.add_argument("--hold-out", default="48.5,87.0", help="impact velocities (m/s) kept out of the final choice")
     ap.add_argument("--cv-k", type=int, default=1, help="leave-k-out cross-validation over the shots (0: none)")
     ap.add_argument("--include", action="append", default=[],
-                    help="calibration.csv of an earlier sweep at the same spacing and diameter estimator: its sets "
-                         "join the choice and the cross-validation without being run again (a key it lacks has "
-                         "Table 1's value)")
+                    help="calibration.csv of an earlier sweep at the same spacing and diameter estimator: its runs "
+                         "(of the sets and seeds swept here, or other sets) join the choice and the cross-validation "
+                         "and are not run again (a key it lacks has Table 1's value)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = ap.parse_args()
     if not a.param:
@@ -124,11 +124,27 @@ def main():
     tmpl = json.load(open(a.template))
     os.makedirs(a.out, exist_ok=True)
     sets = list(itertools.product(*values))
+    # an earlier sweep's runs: used as they are, not run again
+    included = []
+    for path in a.include:
+        try:
+            included += included_rows(path, names, seeds, a.spacing, a.diameter, rows)
+        except ValueError as e:
+            ap.error("--include %s: %s" % (path, e))
+    provided, unique = set(), []
+    for x in included:  # the first file that has a run gives it
+        key = (x[0], float(x[1]["velocity_m_s"]), x[2])
+        if key not in provided:
+            provided.add(key)
+            unique.append(x)
+    included = unique
     runs, index = [], []
     for vals in sets:
         tag = "_".join("%s%s" % (n, v) for n, v in zip(names, vals))
         for r in rows:
             for seed in seeds:
+                if (vals, float(r["velocity_m_s"]), seed) in provided:
+                    continue
                 s = shot_scene(tmpl, r, a.eos)
                 s["description"] = "calibration %s: Table A1 shot at %s m/s, seed %d" % (tag, r["velocity_m_s"], seed)
                 sweep.set_key(s, "particles.spacing_m", a.spacing)
@@ -157,23 +173,15 @@ def main():
         row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
         table.append(row)
         per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
-    ran = {(vals, float(r["velocity_m_s"]), seed) for vals, r, seed in index}
-    for path in a.include:
-        try:
-            added = included_rows(path, names, seeds, a.spacing, a.diameter, rows)
-        except ValueError as e:
-            ap.error("--include %s: %s" % (path, e))
-        for vals, r, seed, Lf, Df in added:
-            v = float(r["velocity_m_s"])
-            if (vals, v, seed) in ran:
-                continue  # this sweep ran it: its own run is used
-            if vals not in sets:
-                sets.append(vals)
-            row = dict(zip(names, vals))
-            row.update({"velocity_m_s": v, "seed": seed, "held_out": int(v in held), "Lf_mm": Lf, "Df_mm": Df})
-            row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
-            table.append(row)
-            per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
+    for vals, r, seed, Lf, Df in included:
+        v = float(r["velocity_m_s"])
+        if vals not in sets:
+            sets.append(vals)
+        row = dict(zip(names, vals))
+        row.update({"velocity_m_s": v, "seed": seed, "held_out": int(v in held), "Lf_mm": Lf, "Df_mm": Df})
+        row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
+        table.append(row)
+        per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
     incomplete = [vals for vals in sets if len(per_shot.get(vals, {})) != len(rows)]
     if incomplete:
         ap.error("sets without all %d shots (an --include lacks some): %s" % (len(rows), incomplete))
