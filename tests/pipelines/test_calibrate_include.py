@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""calibrate.py --include (no solver runs): an earlier sweep's calibration.csv joins a new sweep's sets, a key
-the earlier sweep did not sweep takes Table 1's value, and a file from another spacing or estimator, or one
-that fixed an unswept key away from Table 1, is refused naming the file's line. Exit status 1 on a failed check."""
+"""calibrate.py --include, with a stand-in for sph-taylor: an earlier sweep's calibration.csv joins a new sweep's
+sets and its runs are not run again, a key the earlier sweep did not sweep takes Table 1's value, and a file
+from another spacing or estimator, or one that fixed an unswept key away from Table 1, is refused naming the
+file's line. Exit status 1 on a failed check."""
 import os
+import subprocess
+import sys
 import tempfile
 
-from script_checks import check, finish, load_script
+from script_checks import ROOT, SCRIPTS, check, finish, load_script
 
 cal = load_script("calibrate")
 rows = [{"velocity_m_s": "37.8"}, {"velocity_m_s": "92.6"}]
@@ -48,4 +51,36 @@ with tempfile.TemporaryDirectory() as d:
     r = csv_file(d, "c.csv", "A_I\n", [], [])
     e = refused(cal.included_rows, r, ["A_I"], [1], 4e-4, "caliper", rows)
     check("a file without calibrate.py's comment line is refused", e is not None and "line 1" in e)
+
+# The whole script with a stand-in for sph-taylor: the seed-1 runs the included file provides are not run again,
+# the seed-2 runs are, and the choice averages both.
+FAKE = """#!/usr/bin/python3
+import json, os, sys
+scene, out = sys.argv[sys.argv.index("--scene") + 1], sys.argv[sys.argv.index("--out") + 1]
+s = json.load(open(scene))
+with open(os.environ["FAKE_LOG"], "a") as f:
+    f.write("%s %d\\n" % (s["impact_velocity_m_s"], s["orientation_seed"]))
+json.dump({"scene": s, "final_length_mm": 38.0, "final_diameter_mm": 9.5,
+           "final_face_diameter_estimators_mm": {"mean_caliper": 9.5, "hull_area": 9.5}}, open(os.path.join(out, "summary.json"), "w"))
+"""
+table = os.path.join(ROOT, "pipelines", "data", "taylor_copper_table_a1.csv")
+shots = cal.table_rows(table)
+with tempfile.TemporaryDirectory() as d:
+    fake = os.path.join(d, "sph-taylor")
+    open(fake, "w").write(FAKE)
+    os.chmod(fake, 0o755)
+    old = csv_file(d, "old.csv", HEAD, ["A_I", "rhoI0_per_system"],
+                   ["3,True,%s,1,0,37.0,9.0,0,0,0,0" % r["velocity_m_s"] for r in shots])
+    env = dict(os.environ, FAKE_LOG=os.path.join(d, "log"))
+    p = subprocess.run([sys.executable, os.path.join(SCRIPTS, "calibrate.py"), "--table", table,
+                        "--template", os.path.join(ROOT, "solver", "scenes", "taylor_92.6_coarse.json"), "--eos", "none.ANNp",
+                        "--sph-taylor", fake, "--out", os.path.join(d, "out"), "--spacing", "4e-4", "--param", "A_I=3",
+                        "--seeds", "1,2", "--diameter", "caliper", "--include", old, "--jobs", "1"],
+                       env=env, capture_output=True, text=True)
+    check("the script ran: " + p.stderr[-300:], p.returncode == 0)
+    ran = open(os.path.join(d, "log")).read().split() if os.path.exists(os.path.join(d, "log")) else []
+    check("only the seed-2 runs ran (%d)" % (len(ran) // 2), len(ran) == 2 * len(shots) and set(ran[1::2]) == {"2"})
+    out = open(os.path.join(d, "out", "calibration.md")).read() if p.returncode == 0 else ""
+    row = next((l for l in out.splitlines() if l.startswith("| %s " % shots[0]["velocity_m_s"])), "")
+    check("the shot's Lf is the mean of the included and the run seed: " + row, "37.500 +- 0.500" in row)
 finish()
