@@ -164,24 +164,20 @@ def main():
         print("calibrate: some runs failed (above); no choice made", file=sys.stderr)
         return 1
     table, per_shot = [], {}
-    for (vals, r, seed), (_, d) in zip(index, runs):
-        s = results[d]
-        Lf, Df = s["final_length_mm"], diameter_of(s, a.diameter)
+    def record(vals, r, seed, Lf, Df):
         v = float(r["velocity_m_s"])
         row = dict(zip(names, vals))
         row.update({"velocity_m_s": v, "seed": seed, "held_out": int(v in held), "Lf_mm": round(Lf, 4), "Df_mm": round(Df, 4)})
         row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
         table.append(row)
         per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
+    for (vals, r, seed), (_, d) in zip(index, runs):
+        s = results[d]
+        record(vals, r, seed, s["final_length_mm"], diameter_of(s, a.diameter))
     for vals, r, seed, Lf, Df in included:
-        v = float(r["velocity_m_s"])
         if vals not in sets:
             sets.append(vals)
-        row = dict(zip(names, vals))
-        row.update({"velocity_m_s": v, "seed": seed, "held_out": int(v in held), "Lf_mm": Lf, "Df_mm": Df})
-        row.update({k: round(e, 5) for k, e in shot_errors(Lf, Df, r).items()})
-        table.append(row)
-        per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
+        record(vals, r, seed, Lf, Df)
     incomplete = [vals for vals in sets if len(per_shot.get(vals, {})) != len(rows)]
     if incomplete:
         ap.error("sets without all %d shots (an --include lacks some): %s" % (len(rows), incomplete))
