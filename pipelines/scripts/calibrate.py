@@ -21,6 +21,8 @@ PARAMS = {
     "k_A": ("material.dislocation.k_A", 5.0),
     "V_I_m_s": ("material.dislocation.V_I_m_s", 2.0),
     "Ys0_Pa": ("material.dislocation.Ys0_Pa", 30e6),
+    "B0_Pa_s": ("material.dislocation.B0_Pa_s", 0.45e-5),
+    "B1_Pa_s_per_K": ("material.dislocation.B1_Pa_s_per_K", 2.5e-8),
     "rhoI0_m2": ("material.dislocation.rhoI0_m2", 1e13),
     "rhoI0_per_system": ("material.dislocation.rhoI0_per_system", True),
     "multiplication_force": ("material.dislocation.multiplication_force", "effective"),
