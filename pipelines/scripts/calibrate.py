@@ -72,9 +72,9 @@ def included_rows(path, names, seeds, spacing, diameter, rows):
         raise ValueError("spacing %g m, diameter %s: this sweep is at %g m, %s" % (sp, di, spacing, diameter))
     by_v = {float(r["velocity_m_s"]): r for r in rows}
     fixed = {"velocity_m_s", "seed", "held_out", "Lf_mm", "Df_mm", "err_L", "err_D", "err_dL", "err_eps"}
+    value = lambda t: {"True": True, "False": False}.get(t, parse_value(t))  # csv writes Python's booleans
     out = []
     for i, x in enumerate(body, start=3):
-        value = lambda t: {"True": True, "False": False}.get(t, parse_value(t))
         other = [k for k in x if k not in fixed and k not in names]
         for k in other:
             if k not in PARAMS:

@@ -141,8 +141,11 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
   });
 }
 
-CheckpointRecord read_checkpoint_record(const std::string& path) {
-  const auto f = h5::File::open_read(path, h5::Metadata::checksummed);
+namespace {
+h5::File open_checkpoint(const std::string& path) { return h5::File::open_read(path, h5::Metadata::checksummed); }
+
+CheckpointRecord record_of(const h5::File& f) {
+  const std::string& path = f.path();
   CheckpointRecord r;
   const double n = f.attr_double("/", "particles");
   if (!(n >= 0 && n < 9e15)) throw InputError(path + ": attribute /particles: expected a particle count");
@@ -155,11 +158,14 @@ CheckpointRecord read_checkpoint_record(const std::string& path) {
   r.eos_sha256 = text("eos_sha256");
   return r;
 }
+}  // namespace
+
+CheckpointRecord read_checkpoint_record(const std::string& path) { return record_of(open_checkpoint(path)); }
 
 run::RunState read_checkpoint(const std::string& path, const OwnedParticles& stored, sph::Particles& p,
                               material::Material& m) {
-  const auto f = h5::File::open_read(path, h5::Metadata::checksummed);
-  const CheckpointRecord r = read_checkpoint_record(path);
+  const auto f = open_checkpoint(path);
+  const CheckpointRecord r = record_of(f);
   if (r.particles != p.total || r.material != m.name())
     throw InputError(path + ": checkpoint was written for another scene: " + std::to_string(r.particles) + " " +
                      r.material + " particles, the scene has " + std::to_string(p.total) + " " + m.name());
