@@ -53,25 +53,35 @@ void File::fail(const std::string& obj, const std::string& what) const {
   throw InputError(path_ + ": " + obj + ": " + what);
 }
 
-File File::open_read(const std::string& path, Metadata accept) {
+namespace {
+
+// Refuses, before libhdf5 reads it, a file that is missing, not HDF5, or (when checksums are
+// required) in the format without metadata checksums, saying how to rewrite it.
+void check_before_open(const std::string& path, Metadata accept) {
   silence_hdf5();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path + ": " + (ec ? ec.message() : std::string("no such file")));
-  if (accept == Metadata::checksummed) {
-    const int version = superblock_version(path);
-    if (version < 0) throw InputError(path + ": not an HDF5 file (no HDF5 signature at its start)");
-    if (version < 2)
-      throw InputError(path + ": HDF5 superblock version " + std::to_string(version) +
-                       ", whose metadata carry no checksums: expected a file written by annsph (version 2 or "
-                       "later), so that damage is detected rather than decoded");
-  }
+  if (accept != Metadata::checksummed) return;
+  const int version = superblock_version(path);
+  if (version < 0) throw InputError(path + ": not an HDF5 file (no HDF5 signature at its start)");
+  if (version < 2)
+    throw InputError(path + ": HDF5 superblock version " + std::to_string(version) +
+                     ", whose metadata carry no checksums: expected HDF5 1.8's format or later (superblock "
+                     "version 2 or later), so that damage is detected rather than decoded; rewrite it with "
+                     "`h5repack -L IN OUT`, or write it from h5py with h5py.File(path, 'w', libver='v108')");
+}
+
+}  // namespace
+
+File File::open_read(const std::string& path, Metadata accept) {
+  check_before_open(path, accept);
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) throw InputError(path + ": not a readable HDF5 file");
   return File(Handle(id, H5Fclose), path);
 }
 
-File File::open_rw(const std::string& path) {
-  silence_hdf5();
+File File::open_rw(const std::string& path, Metadata accept) {
+  check_before_open(path, accept);
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (id < 0) throw InputError(path + ": cannot open HDF5 file for writing");
   return File(Handle(id, H5Fclose), path);

@@ -142,7 +142,7 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
 }
 
 namespace {
-h5::File open_checkpoint(const std::string& path) { return h5::File::open_read(path, h5::Metadata::checksummed); }
+h5::File open_checkpoint(const std::string& path) { return h5::File::open_read(path); }
 
 CheckpointRecord record_of(const h5::File& f) {
   const std::string& path = f.path();

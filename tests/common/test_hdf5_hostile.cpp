@@ -19,9 +19,20 @@ namespace {
 
 const std::vector<double> kValues = {1.25, -2.5, 3.75};
 
+// HDF5 1.8's format, with checksummed metadata (h5py's libver='v108'); H5P_DEFAULT is the oldest
+// format (h5py's default), which readers refuse unless told `Metadata::any`.
+struct Format {
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  explicit Format(bool checksummed) {
+    if (checksummed) H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  }
+  ~Format() { H5Pclose(fapl); }
+};
+
 // One 1-D dataset /x holding kValues, stored as `dcpl` says, in type `file_type`.
-void write_x(const std::string& path, hid_t dcpl, hid_t file_type = H5T_IEEE_F64LE) {
-  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+void write_x(const std::string& path, hid_t dcpl, hid_t file_type = H5T_IEEE_F64LE, bool checksummed = true) {
+  const Format format(checksummed);
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, format.fapl);
   const hsize_t n[1] = {kValues.size()};
   const hid_t space = H5Screate_simple(1, n, nullptr);
   const hid_t d = H5Dcreate2(f, "x", file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
@@ -37,9 +48,10 @@ std::string read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void expect_refused(const std::string& path, const std::string& dset, const std::string& what) {
+void expect_refused(const std::string& path, const std::string& dset, const std::string& what,
+                    h5::Metadata accept = h5::Metadata::checksummed) {
   try {
-    const auto f = h5::File::open_read(path);
+    const auto f = h5::File::open_read(path, accept);
     (void)f.read(dset);
     FAIL() << path << " was read";
   } catch (const InputError& e) {
@@ -52,15 +64,16 @@ void expect_refused(const std::string& path, const std::string& dset, const std:
 
 // The fuzzer's finding (tests/fuzz/corpus/batch_hdf5/crash-compact_size_0): a compact dataset
 // whose layout message stores fewer bytes than its dataspace needs made libhdf5 1.10.8 copy past
-// the stored bytes inside H5Dread (HDF5 issue #2606).
+// the stored bytes inside H5Dread (HDF5 issue #2606). Our check stands behind the checksums (a
+// file can be made with valid ones), so it is tested on the unchecksummed format, read as `any`.
 TEST(Hdf5Hostile, CompactStorageSmallerThanItsShapeIsRefused) {
   const auto dir = annsph::test::temp_dir("h5compact");
   const std::string p = (dir / "compact.h5").string();
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_layout(dcpl, H5D_COMPACT);
-  write_x(p, dcpl);
+  write_x(p, dcpl, H5T_IEEE_F64LE, false);
   H5Pclose(dcpl);
-  EXPECT_EQ(h5::File::open_read(p).read("/x"), kValues);  // as written, it is read
+  EXPECT_EQ(h5::File::open_read(p, h5::Metadata::any).read("/x"), kValues);  // as written, it is read
 
   // The version-3 layout message of a compact dataset: version 3, class 0, a 2-byte size, then the
   // data. Set the size to 0 as the fuzzer's input has it.
@@ -71,7 +84,7 @@ TEST(Hdf5Hostile, CompactStorageSmallerThanItsShapeIsRefused) {
   ASSERT_NE(at, std::string::npos);
   bytes[at + 2] = 0;
   std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
-  expect_refused(p, "/x", "compact storage of 0 bytes for a shape of 24 bytes");
+  expect_refused(p, "/x", "compact storage of 0 bytes for a shape of 24 bytes", h5::Metadata::any);
 }
 
 TEST(Hdf5Hostile, LayoutsHdf5WritesAreRead) {
@@ -108,7 +121,8 @@ TEST(Hdf5Hostile, LayoutsHdf5WritesAreRead) {
   // Integers, and a dataset never written (its fill value, no storage).
   const std::string p = (dir / "ints.h5").string();
   {
-    const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const Format format(true);
+    const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, format.fapl);
     const hsize_t n[1] = {3};
     const hid_t space = H5Screate_simple(1, n, nullptr);
     const int v[3] = {7, -8, 9};
@@ -131,6 +145,35 @@ TEST(Hdf5Hostile, LayoutsHdf5WritesAreRead) {
     out.append("/s", kValues.data(), 3);
   }
   EXPECT_EQ(h5::File::open_read(s).read("/s"), kValues);
+}
+
+// The oldest format (h5py's default) is refused before libhdf5 decodes it, saying how to rewrite it;
+// `any` reads it (for the tests of our own checks).
+TEST(Hdf5Hostile, TheFormatWithoutChecksumsIsRefusedUnreadNamingTheRewrite) {
+  const auto dir = annsph::test::temp_dir("h5v0");
+  const std::string p = (dir / "v0.h5").string();
+  write_x(p, H5P_DEFAULT, H5T_IEEE_F64LE, false);
+  for (const bool rw : {false, true}) {
+    try {
+      (void)(rw ? h5::File::open_rw(p) : h5::File::open_read(p));
+      ADD_FAILURE() << "opened";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(p + ": HDF5 superblock version 0, whose metadata carry no checksums"), std::string::npos) << m;
+      EXPECT_NE(m.find("h5repack -L"), std::string::npos) << m;
+      EXPECT_NE(m.find("libver='v108'"), std::string::npos) << m;
+    }
+  }
+  EXPECT_EQ(h5::File::open_read(p, h5::Metadata::any).read("/x"), kValues);
+  std::ofstream(dir / "text.h5") << "rho,E\n";
+  try {
+    (void)h5::File::open_read((dir / "text.h5").string());
+    ADD_FAILURE() << "opened";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("text.h5: not an HDF5 file (no HDF5 signature at its start)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Hdf5Hostile, ExternalStorageIsRefused) {

@@ -45,7 +45,11 @@ void put_units(hid_t obj, const char* units, bool utf8) {
 }
 
 void describe(const fs::path& path, const std::string& in) {
-  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // the format readers accept (checksummed metadata: annsph::h5::Metadata), as h5py's libver='v108'
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
   if (f < 0) return;
   std::size_t at = 0;
   const auto byte = [&]() { return at < in.size() ? static_cast<unsigned char>(in[at++]) : 0u; };

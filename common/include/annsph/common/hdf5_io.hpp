@@ -31,17 +31,18 @@ class Handle {
 };
 
 // What a reader accepts of a file's metadata. libhdf5 decodes a file's metadata before any check of
-// ours can run, and 1.10.8 (Debian 12) trusts the sizes it finds there (its attribute decoder reads
-// past a damaged message: HDF5 issues #1368 and #2529, fixed in 1.14.1 by PR #2749). Files we create
-// carry checksums on all their metadata (format of HDF5 1.8 and later), which HDF5 verifies before
-// it decodes a header; a reader of our own files (checkpoints) can insist on them, so that a damaged
-// file is refused, not decoded.
+// ours can run, and 1.10.8 (Debian 12) trusts the sizes it finds there: its attribute, local-heap and
+// object-header decoders read past a damaged message (HDF5 issues #1368 and #2529, fixed in 1.14.1
+// by PR #2749; tests/fuzz/findings/README.md). In the format of HDF5 1.8 and later (superblock 2 or
+// later) every metadata block carries a checksum that HDF5 verifies before it decodes the block, so a
+// damaged file is refused, not decoded. Every reader insists on it; `any` exists for the tests of
+// our own structural checks (hdf5_checks.hpp), which a file with valid checksums can still fail.
 enum class Metadata { any, checksummed };
 
 class File {
  public:
-  static File open_read(const std::string& path, Metadata accept = Metadata::any);
-  static File open_rw(const std::string& path);
+  static File open_read(const std::string& path, Metadata accept = Metadata::checksummed);
+  static File open_rw(const std::string& path, Metadata accept = Metadata::checksummed);
   // Truncates: callers write to a temp path. Metadata with checksums (superblock version 2 or
   // later, object header version 2); readable by HDF5 1.8 and later.
   static File create(const std::string& path);
