@@ -3,8 +3,10 @@
 (docs/model.md) over every Table A1 shot and orientation seed, and chooses the set with the
 smallest error in what the experiment measures: shortening dL = L0 - Lf and radial strain
 eps = Df/D0 - 1 (objective: mean |rel. err dL| + mean |rel. err eps| over the shots, each shot's
-values averaged over the seeds). Lf and Df errors are reported beside them, with two baselines in
-every table: a rigid rod (no deformation) and the article's own model (Table A1).
+values averaged over the seeds). Lf and Df errors are reported beside them, with three baselines in
+every table: a rigid rod (no deformation), the article's own model (Table A1), and a power law of velocity
+fitted to the experiments themselves (power_law_floor.py: in sample and cross-validated, the floor the
+experiments' scatter leaves).
 The choice is cross-validated: for leave-k-out folds over the nine shots, the set chosen on the
 others is scored on the k left out; the cross-validated error is the mean over the folds. Shots
 in --hold-out are also kept out of the final choice and scored separately.
@@ -12,6 +14,7 @@ Writes into --out: calibration.csv (per set, shot and seed), calibration.md, cal
 best.json. Lengths mm; errors (model - experiment)/experiment."""
 import argparse, csv, itertools, json, os, statistics, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import power_law_floor
 import sweep
 from make_scenes import shot_scene, table_rows
 
@@ -214,6 +217,8 @@ def main():
     # the article's model started from its own L0 (40.2 mm, not the experiment's 40.0)
     article = stats([shot_errors(float(r["Lf_model_mm"]), float(r["Df_model_mm"]), r, float(r["L0_model_mm"]),
                                  float(r["D0_model_mm"])) for r in rows])
+    floor = power_law_floor.baselines(rows, a.cv_k, shot_errors)
+    law_in, law_cv = (stats(floor[0]), stats(floor[1]) if floor[1] else None) if floor else (None, None)
     # experimental scatter: the shots within 1 m/s of each other (84.7-87.7 m/s cluster) in shortening
     near = [r for r in rows if abs(float(r["velocity_m_s"]) - 87.0) <= 1.0]
     dLs = [float(r["L0_exp_mm"]) - float(r["Lf_exp_mm"]) for r in near]
@@ -232,7 +237,11 @@ def main():
     chosen = dict(zip(names, best))
     out = {"parameters": chosen, "table1_values": {n: PARAMS[n][1] for n in names}, "fit_shots": fit, "held_out_shots": ho,
            "all_shots": allst, "cross_validated": cv, "cv_k": a.cv_k, "rigid_rod": rigid, "article_model": article,
-           "experimental_scatter": scatter, "held_out_velocities_m_s": sorted(held), "spacing_m": a.spacing,
+           "experimental_scatter": scatter,
+           "power_law_fitted_to_experiments": {"in_sample": law_in, "cross_validated": law_cv,
+                                               "dL_over_L0": dict(zip(("c", "n"), floor[2]["shortening"])),
+                                               "eps": dict(zip(("c", "n"), floor[2]["radial_strain"])),
+                                               "velocity_unit": "m/s"} if floor else None, "held_out_velocities_m_s": sorted(held), "spacing_m": a.spacing,
            "seeds": seeds, "diameter_estimator": a.diameter,
            "objective": "mean |err dL| + mean |err eps| over the fit shots (dL = L0 - Lf, eps = Df/D0 - 1), seed-averaged"}
     sweep.write_json_atomic(out, os.path.join(a.out, "best.json"))
@@ -250,7 +259,11 @@ def main():
                 " | ".join(str(v) for v in vals), mark, pct(ft, "mean_abs_err_dL"), pct(ft, "mean_abs_err_eps"),
                 pct(st, "mean_abs_err_dL"), pct(st, "mean_abs_err_eps"), pct(st, "mean_abs_err_L"), pct(st, "mean_abs_err_D"),
                 pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps")))
-        for label, st in (("rigid rod (no deformation)", rigid), ("the article's model (Table A1)", article)):
+        for label, st in (("rigid rod (no deformation)", rigid), ("the article's model (Table A1)", article),
+                          ("power law fitted to the experiments, in sample", law_in),
+                          ("the same, leave-%d-out" % a.cv_k, law_cv)):
+            if st is None:
+                continue
             f.write("| %s%s | | | %s | %s | %s | %s | %s | %s |\n" % (label, " |" * (len(names) - 1), pct(st, "mean_abs_err_dL"),
                     pct(st, "mean_abs_err_eps"), pct(st, "mean_abs_err_L"), pct(st, "mean_abs_err_D"),
                     pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps")))
@@ -263,6 +276,9 @@ def main():
             f.write("Experimental scatter (%s m/s): shortening +-%.0f%%, radial strain +-%.0f%% about their mean." % (
                 ", ".join("%g" % v for v in scatter["velocities_m_s"]), 100 * scatter["shortening_half_range_rel"],
                 100 * scatter["radial_strain_half_range_rel"]))
+        if floor:
+            f.write(" Power laws fitted to the experiments (the baseline rows): dL/L0 = %.3g v^%.2f, eps = %.3g v^%.2f (v in m/s)." % (
+                floor[2]["shortening"] + floor[2]["radial_strain"]))
         f.write("\n\nPer shot, chosen set (seed mean +- half range):\n\n| v m/s | Lf mm | Df mm | err dL | err eps | err Lf | err Df |\n|---|---|---|---|---|---|---|\n")
         for x in sorted(shots_of[best], key=lambda x: x["velocity_m_s"]):
             f.write("| %g | %.3f +- %.3f | %.3f +- %.3f | %+.1f%% | %+.1f%% | %+.2f%% | %+.2f%% |\n" % (

@@ -248,6 +248,11 @@ def main():
                       pc(b.get("rigid_rod"), "mean_abs_err_dL"), pc(b.get("rigid_rod"), "mean_abs_err_eps"),
                       pc(b.get("article_model"), "mean_abs_err_dL"), pc(b.get("article_model"), "mean_abs_err_eps"),
                       pc(al, "mean_abs_err_L"), pc(al, "mean_abs_err_D")))
+        law = (b.get("power_law_fitted_to_experiments") or {}).get("cross_validated")
+        if law:
+            md.append("The experiments' own scatter: a power law of velocity fitted to them scores %s / %s left out, "
+                      "the floor for a smooth law of velocity in shortening (not in radial strain, where a power law "
+                      "is the wrong shape).\n" % (pc(law, "mean_abs_err_dL"), pc(law, "mean_abs_err_eps")))
         if os.path.exists(os.path.join(cal, "calibration.png")):
             shutil.copy(os.path.join(cal, "calibration.png"), os.path.join(a.out, "calibration.png"))
             md.append("![calibration sweep](calibration.png)\n")

@@ -38,3 +38,7 @@ set_tests_properties(pipelines_scripts_name_a_missing_file PROPERTIES LABELS pip
 # calibrate.py --include: an earlier sweep's rows join the choice; another spacing or estimator is refused.
 add_test(NAME pipelines_calibrate_include COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_include.py)
 set_tests_properties(pipelines_calibrate_include PROPERTIES LABELS pipelines)
+
+# power_law_floor.py: the calibration's baseline of power laws fitted to the experiments.
+add_test(NAME pipelines_power_law_floor COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_power_law_floor.py)
+set_tests_properties(pipelines_power_law_floor PROPERTIES LABELS pipelines)
