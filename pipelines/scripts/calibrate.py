@@ -249,24 +249,33 @@ def main():
     with open(os.path.join(a.out, "calibration.md"), "w") as f:
         f.write("Errors against the experiments (mean |error| over shots; Df by the `%s` estimator; %d seed(s) per shot; "
                 "spacing %g m).\n\n" % (a.diameter, len(seeds), a.spacing))
-        f.write("| %s | fit: dL | fit: eps | all: dL | all: eps | all: Lf | all: Df | all: max dL | all: max eps |\n" % " | ".join(names))
-        f.write("|" + "---|" * (len(names) + 8) + "\n")
+        L0_of = {float(r["velocity_m_s"]): float(r["L0_exp_mm"]) for r in rows}
+        def exponent(rs):  # n of dL/L0 = c v^n over the shots, the measure of the power-law baseline
+            if len(rs) < 2:
+                return "-"
+            return "%.2f" % power_law_floor.fit([x["velocity_m_s"] for x in rs],
+                                                [1 - x["Lf_mm"] / L0_of[x["velocity_m_s"]] for x in rs])[1]
+        f.write("| %s | fit: dL | fit: eps | all: dL | all: eps | all: Lf | all: Df | all: max dL | all: max eps | n |\n" % " | ".join(names))
+        f.write("|" + "---|" * (len(names) + 9) + "\n")
         for vals in sorted(sets, key=str):
             st = stats(shots_of[vals])
             ft = stats([x for x in shots_of[vals] if x["velocity_m_s"] in fit_v])
             mark = " **(chosen)**" if vals == best else ""
-            f.write("| %s%s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
+            f.write("| %s%s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
                 " | ".join(str(v) for v in vals), mark, pct(ft, "mean_abs_err_dL"), pct(ft, "mean_abs_err_eps"),
                 pct(st, "mean_abs_err_dL"), pct(st, "mean_abs_err_eps"), pct(st, "mean_abs_err_L"), pct(st, "mean_abs_err_D"),
-                pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps")))
-        for label, st in (("rigid rod (no deformation)", rigid), ("the article's model (Table A1)", article),
-                          ("power law fitted to the experiments, in sample", law_in),
-                          ("the same, leave-%d-out" % a.cv_k, law_cv)):
+                pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps"), exponent(shots_of[vals])))
+        article_n = "%.2f" % power_law_floor.fit([float(r["velocity_m_s"]) for r in rows],
+                                                 [1 - float(r["Lf_model_mm"]) / float(r["L0_model_mm"]) for r in rows])[1]
+        law_n = "%.2f" % floor[2]["shortening"][1] if floor else ""
+        for label, st, n in (("rigid rod (no deformation)", rigid, ""), ("the article's model (Table A1)", article, article_n),
+                             ("power law fitted to the experiments, in sample", law_in, law_n),
+                             ("the same, leave-%d-out" % a.cv_k, law_cv, "")):
             if st is None:
                 continue
-            f.write("| %s%s | | | %s | %s | %s | %s | %s | %s |\n" % (label, " |" * (len(names) - 1), pct(st, "mean_abs_err_dL"),
+            f.write("| %s%s | | | %s | %s | %s | %s | %s | %s | %s |\n" % (label, " |" * (len(names) - 1), pct(st, "mean_abs_err_dL"),
                     pct(st, "mean_abs_err_eps"), pct(st, "mean_abs_err_L"), pct(st, "mean_abs_err_D"),
-                    pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps")))
+                    pct(st, "max_abs_err_dL"), pct(st, "max_abs_err_eps"), n))
         f.write("\nChosen on the fit shots: %s. Held out (%s m/s): dL %s, eps %s. " % (
             chosen, ", ".join("%g" % v for v in sorted(held)), pct(ho, "mean_abs_err_dL"), pct(ho, "mean_abs_err_eps")))
         if cv:
@@ -276,6 +285,8 @@ def main():
             f.write("Experimental scatter (%s m/s): shortening +-%.0f%%, radial strain +-%.0f%% about their mean." % (
                 ", ".join("%g" % v for v in scatter["velocities_m_s"]), 100 * scatter["shortening_half_range_rel"],
                 100 * scatter["radial_strain_half_range_rel"]))
+        f.write(" Column n: the exponent of dL/L0 = c v^n fitted to a set's shots (the experiments': %s)." % (
+            "%.2f" % floor[2]["shortening"][1] if floor else "-"))
         if floor:
             f.write(" Power laws fitted to the experiments (the baseline rows): dL/L0 = %.3g v^%.2f, eps = %.3g v^%.2f (v in m/s)." % (
                 floor[2]["shortening"] + floor[2]["radial_strain"]))
