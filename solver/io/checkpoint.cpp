@@ -52,6 +52,9 @@ void write_state(h5::File& f, const run::RunState& s) {
   f.set_attr("/", "neighbour_builds", static_cast<double>(s.stats.neighbour_builds));
   f.set_attr("/", "peak_face_strain_rate_per_s", s.stats.peak_face_strain_rate);
   f.set_attr("/", "peak_temperature_K", s.stats.peak_temperature);
+  f.set_attr("/", "free_since_s", s.stats.free_since);
+  f.set_attr("/", "free_until_s", s.stats.free_until);
+  f.set_attr("/", "free_length_integral_m_s", s.stats.free_length_integral);
 }
 
 // Every value is checked before it reaches the run: a corrupt or hand-edited checkpoint is an error
@@ -82,6 +85,11 @@ void read_state(const h5::File& f, run::RunState& s) {
   s.stats.neighbour_builds = static_cast<long>(opt("neighbour_builds", 0, count));
   s.stats.peak_face_strain_rate = opt("peak_face_strain_rate_per_s", -big, big);
   s.stats.peak_temperature = opt("peak_temperature_K", 0, big);
+  if (f.has_attr("/", "free_since_s")) {  // absent before model.md §9's "unloaded" existed: not left yet
+    s.stats.free_since = value("free_since_s", -1, big);
+    s.stats.free_until = value("free_until_s", -1, big);
+    s.stats.free_length_integral = value("free_length_integral_m_s", 0, big);
+  }
 }
 
 // A field: its length is checked before anything is read, then every value is finite. A field with one

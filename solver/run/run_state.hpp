@@ -29,6 +29,12 @@ struct RunStats {
   long neighbour_builds = 0;
   double peak_face_strain_rate = 0;   // 1/s, radial strain rate at the impact face
   double peak_temperature = 0;        // K, sampled every kPeakSampleSteps steps
+  // The free rod (scene final_state "unloaded", model.md §9): when it left the anvil (< 0: not yet),
+  // when its averaging window of one longitudinal period ends, and the integral of its length over
+  // the window so far.
+  double free_since = -1;             // s
+  double free_until = -1;             // s
+  double free_length_integral = 0;    // m s
   static constexpr long kPeakSampleSteps = 20;
 };
 

@@ -243,7 +243,25 @@ std::optional<Failure> Simulation::step() {
   }
   std::optional<Failure> f = agree(check_state());
   if (!f) record_peaks();
+  if (!f) record_free_flight(dt);
   return f;
+}
+
+// model.md §9, "unloaded": the free rod vibrates about its unloaded length; its mean over one period of
+// the fundamental longitudinal mode, 2 L / c, is that length. c is the bulk sound speed sqrt(K / rho)
+// (its largest value, an exact reduction), within 3 % of the bar speed sqrt(E / rho) for Poisson
+// ratios near 1/3 (copper 0.34: 2 %); the overtones, of periods T/3, T/5, ..., average out too.
+void Simulation::record_free_flight(double dt) {
+  if (scene_.final_state != scene::FinalState::unloaded) return;
+  if (stats_.free_since < 0) {
+    if (clock_.steps <= 10 || !rod_left_anvil()) return;
+    double cmax = 0;
+    for (std::size_t i = p_.first; i < p_.last; ++i) cmax = std::max(cmax, p_.c[i]);
+    stats_.free_since = clock_.time;
+    stats_.free_until = clock_.time + 2 * rod_length() / comm_.max(cmax);
+    return;
+  }
+  if (clock_.time - dt < stats_.free_until) stats_.free_length_integral += rod_length() * dt;
 }
 
 void Simulation::record_face_rate() {

@@ -86,6 +86,10 @@ class Simulation {
   const PhaseTimes& phase_times() const { return times_; }
   bool rod_at_rest() const;     // collective
   bool rod_left_anvil() const;  // collective
+  // scene final_state "unloaded" (model.md §9): one free period after the rod left the anvil has passed,
+  // and the rod's mean length over it (m)
+  bool free_period_done() const { return stats_.free_since >= 0 && clock_.time >= stats_.free_until; }
+  double free_mean_length() const { return stats_.free_length_integral / (clock_.time - stats_.free_since); }
   const sph::NeighbourList& neighbours() const { return nl_; }
   // Bytes this rank holds per kind of array (allocated capacity), for the memory accounts.
   std::vector<std::pair<std::string, std::size_t>> storage_bytes() const;
@@ -117,6 +121,7 @@ class Simulation {
   void account_step_energies(double dt);  // collective: the anvil's loss and the stored work
   void record_face_rate();
   void record_peaks();
+  void record_free_flight(double dt);  // collective
   double stable_dt() const;
 
   scene::Scene scene_;

@@ -31,13 +31,16 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   s.material = material::parse_material(r.child("material"));
   s.eos = material::parse_eos(r.child("eos"), base_dir);
   if (auto t = r.optional_child("time")) {
-    t->reject_unknown({"integrator", "cfl", "end_time_s", "stop_kinetic_fraction", "max_steps", "max_energy_error"});
+    t->reject_unknown({"integrator", "cfl", "end_time_s", "stop_kinetic_fraction", "final_state", "max_steps",
+                      "max_energy_error"});
     const std::string integrator = t->one_of("integrator", {"euler", "symplectic", "leapfrog"}, "euler");
     for (int k = 0; k < static_cast<int>(run::kIntegratorNames.size()); ++k)
       if (integrator == run::kIntegratorNames[k]) s.integrator = static_cast<run::IntegratorKind>(k);
     s.cfl = t->in_range("cfl", 1e-4, 1.0, s.cfl);
     s.end_time = t->positive("end_time_s", s.end_time);
     s.stop_kinetic_fraction = t->in_range("stop_kinetic_fraction", 0.0, 1.0, s.stop_kinetic_fraction);
+    s.final_state = t->one_of("final_state", {"rest", "unloaded"}, "rest") == "unloaded" ? FinalState::unloaded
+                                                                                          : FinalState::rest;
     s.max_steps = t->integer("max_steps", 1, 1000000000000L, s.max_steps);
     s.max_energy_error = t->in_range("max_energy_error", 0.0, 1e6, s.max_energy_error);
   }

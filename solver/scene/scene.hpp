@@ -14,6 +14,11 @@
 
 namespace annsph::scene {
 
+// Which state the final length is taken in (model.md §9): where the shot stops ("rest", the article's
+// convention), or the free rod's mean length over one period after it has left the anvil ("unloaded":
+// the elastic compression given back, as a rod measured after the test is).
+enum class FinalState { rest, unloaded };
+
 struct Scene {
   double length = 0.040, diameter = 0.008;  // m
   double spacing = 4e-4;                    // m, BCC lattice period = smoothing length (model.md §6.1)
@@ -25,6 +30,7 @@ struct Scene {
   double cfl = 0.01;                        // dt = cfl min h / c (model.md eq. (38))
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
+  FinalState final_state = FinalState::rest;  // /time/final_state: "rest" | "unloaded"
   double skin_fraction = 0.2;               // neighbour-list skin, fraction of h
   sph::Correction gradient_correction = sph::Correction::none;  // "article"; sph/rates.hpp
   sph::KernelNormalisation kernel_normalisation = sph::KernelNormalisation::lattice;  // "none": the article's raw sums

@@ -15,8 +15,8 @@
 namespace annsph::scene {
 
 // JSON pointers (a whole object where it ends in a block name)
-inline constexpr std::array<const char*, 6> kRestartMutableKeys{
-    "/description", "/time/end_time_s", "/time/max_steps", "/time/stop_kinetic_fraction", "/output",
+inline constexpr std::array<const char*, 7> kRestartMutableKeys{
+    "/description", "/time/end_time_s", "/time/max_steps", "/time/stop_kinetic_fraction", "/time/final_state", "/output",
     "/eos/file"};
 
 struct SceneIdentity {

@@ -18,6 +18,10 @@ std::optional<std::string> stop_reason(const run::Simulation& sim) {
   const auto& sc = sim.scene();
   if (sim.time() >= sc.end_time) return "end time reached";
   if (sim.steps() >= sc.max_steps) return "step limit reached";
+  if (sc.final_state == scene::FinalState::unloaded) {
+    if (sim.free_period_done()) return "one free period after the rod left the anvil";
+    return std::nullopt;
+  }
   if (sim.steps() > 10 && sim.rod_left_anvil()) return "rod left the anvil";
   if (sim.steps() > 10 && sim.rod_at_rest()) return "rod at rest";
   return std::nullopt;
@@ -67,6 +71,11 @@ ShotOutcome run_shot(run::Simulation& sim, const std::string& dir, bool resumed,
                                        ? measure::measure_shape(whole, sc.length, sc.diameter, sc.spacing)
                                        : measure::ShotShape{};
   out.summary = shot_summary(sim, shape, out.end_reason, wall.seconds(), outputs.seconds());
+  if (sim.comm().rank() == 0 && sc.final_state == scene::FinalState::unloaded && !sim.free_period_done())
+    std::fprintf(stderr,
+                 "sph-taylor: warning: %s before one free period after the rod left the anvil: final_length_mm is "
+                 "the length at the stop, not unloaded (raise /time/end_time_s or /time/max_steps)\n",
+                 out.end_reason.c_str());
   if (sim.comm().rank() == 0) {
     write_profile_csv((fs::path(dir) / "profile.csv").string(), shape);
     write_json((fs::path(dir) / "summary.json").string(), out.summary);

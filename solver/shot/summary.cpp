@@ -14,7 +14,8 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
   const auto& sc = sim.scene();
   const run::Diagnostics d = sim.diagnostics();
   const auto& p = sim.particles();
-  const double Lf = sim.rod_length(), Df = sim.face_diameter();
+  const bool unloaded = sc.final_state == scene::FinalState::unloaded && sim.free_period_done();
+  const double L_stop = sim.rod_length(), Lf = unloaded ? sim.free_mean_length() : L_stop, Df = sim.face_diameter();
   const auto& pt = sim.phase_times();
   const run::EnergyBudget eb = sim.energy_budget();
   const run::RunStats& st = sim.stats();
@@ -22,6 +23,10 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
       {"units", "SI except where the key says mm"},
       {"end_reason", end_reason},
       {"final_length_mm", Lf * 1e3},
+      // model.md §9: "unloaded" is the free rod's mean over one period; "at the stop" the length where it stopped
+      {"final_length_state", unloaded ? "unloaded" : "at the stop"},
+      {"length_at_stop_mm", L_stop * 1e3},
+      {"free_rod_window_s", {st.free_since, st.free_until}},  // [-1, -1]: it never left the anvil (or was not asked)
       {"final_diameter_mm", Df * 1e3},
       {"initial_length_mm", sc.length * 1e3},
       {"initial_diameter_mm", sc.diameter * 1e3},

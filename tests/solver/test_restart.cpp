@@ -125,6 +125,35 @@ TEST(SphTaylorRestart, ASplitRunWritesTheUnsplitSummaryFieldByField) {
   EXPECT_EQ(series, text(dir / "one/timeseries.csv"));
 }
 
+// final_state "unloaded" (model.md §9): a restart inside the free rod's averaging window continues
+// the window, so the split run ends where the unsplit one does, with the same mean length.
+TEST(SphTaylorRestart, ARestartInsideTheUnloadedWindowGivesTheUnsplitLength) {
+  const auto dir = test::temp_dir("restart_unloaded");
+  auto scene_to = [&](double end) {
+    json j = shot_scene(end);
+    j["material"] = {{"model", "elastic"}};
+    j["impact_velocity_m_s"] = 40;
+    j["time"]["final_state"] = "unloaded";
+    return j;
+  };
+  const auto full = write_scene(dir, "full.json", scene_to(60e-6));
+  const auto one = run_sph(full, dir / "one");
+  ASSERT_EQ(one.code, 0) << one.output;
+  const json s1 = summary(dir / "one");
+  ASSERT_EQ(s1["final_length_state"], "unloaded") << one.output;
+  const double t_end = s1["stop_time_s"].get<double>(), t_free = s1["free_rod_window_s"][0].get<double>();
+  ASSERT_GT(t_free, 0);
+  ASSERT_LT(t_free, 0.85 * t_end);
+  // the window is the run's last third or more (it left the anvil after one wave transit): stop inside it
+  auto r = run_sph(write_scene(dir, "part.json", scene_to(0.85 * t_end)), dir / "split");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(summary(dir / "split")["final_length_state"], "at the stop");
+  EXPECT_NE(r.output.find("warning: end time reached before one free period"), std::string::npos) << r.output;
+  r = run_sph(full, dir / "split", " --restart");
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_summary(s1, summary(dir / "split"));
+}
+
 TEST(SphTaylorRestart, AnotherSceneIsRefusedNamingTheFirstDifferingKeyUnlessForced) {
   const auto dir = test::temp_dir("restart_other");
   const auto half = write_scene(dir, "half.json", shot_scene(2e-6));

@@ -116,6 +116,8 @@ std::vector<Case> documented_keys() {
       {"/time/cfl", 0.2},
       {"/time/end_time_s", 2e-7},
       {"/time/stop_kinetic_fraction", 0.999},
+      {"/time/final_state", "unloaded", {{"/time/stop_kinetic_fraction", 0.999}}},  // no longer stops at "rest"
+      {"/time/final_state", "relaxed"},  // refused
       {"/time/max_energy_error", 0.0},
       {"/time/max_steps", 20},
       {"/orientation_seed", 2},

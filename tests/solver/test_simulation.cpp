@@ -165,6 +165,38 @@ TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
   EXPECT_GT(vz / sim.particles().n, 2.0);
 }
 
+// model.md §9, final_state "unloaded": an elastic rod hit hard enough to vibrate after the rebound ends
+// with its mean length over one free period, which is its initial length (no plasticity), where the
+// length at any instant of the vibration is not; a plastic rod gives back its elastic compression.
+TEST(Simulation, TheUnloadedLengthIsTheFreeRodsMeanAndAnElasticRodsInitialLength) {
+  auto j = small_scene("elastic", 40);
+  j["time"]["end_time_s"] = 60e-6;
+  j["time"]["final_state"] = "unloaded";
+  run::Simulation sim(make(j));
+  const auto out = shot::run_shot(sim, test::temp_dir("unloaded_elastic").string(), false, true);
+  ASSERT_TRUE(out.ok);
+  EXPECT_EQ(out.end_reason, "one free period after the rod left the anvil");
+  EXPECT_EQ(out.summary["final_length_state"], "unloaded");
+  const double Lf = out.summary["final_length_mm"].get<double>(), Ls = out.summary["length_at_stop_mm"].get<double>();
+  // the window is 2 L / c with the bulk sound speed, a little short of the stubby rod's period: a few
+  // per cent of the vibration's amplitude (0.03 mm here) remain
+  EXPECT_NEAR(Lf, 10.0, 0.004) << "at the stop " << Ls;
+  EXPECT_LT(std::fabs(Lf - 10.0), 0.2 * std::fabs(Ls - 10.0)) << "the instant is further from the unloaded length";
+
+  auto k = small_scene("j2", 80);  // yields: permanent shortening, elastic compression given back
+  k["time"]["end_time_s"] = 80e-6;
+  run::Simulation rest(make(k));
+  const auto a = shot::run_shot(rest, test::temp_dir("unloaded_j2_rest").string(), false, true);
+  k["time"]["final_state"] = "unloaded";
+  run::Simulation unl(make(k));
+  const auto b = shot::run_shot(unl, test::temp_dir("unloaded_j2").string(), false, true);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_EQ(a.summary["final_length_state"], "at the stop");
+  EXPECT_EQ(b.summary["final_length_state"], "unloaded") << b.end_reason;
+  EXPECT_LT(a.summary["final_length_mm"].get<double>(), 9.99) << "it yielded";
+  EXPECT_GT(b.summary["final_length_mm"].get<double>(), a.summary["final_length_mm"].get<double>()) << a.end_reason;
+}
+
 // The budget kinetic + internal + elastic + stored + anvil loss stays at its initial value: every
 // joule the viscosity, the plasticity or the anvil takes is accounted for.
 TEST(Simulation, EnergyBudgetOfAPlasticShotCloses) {
