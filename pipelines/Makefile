@@ -60,6 +60,8 @@ CAL_DIAMETER ?= centre
 CAL_CV_K ?= 1
 # calibration.csv files of earlier sweeps (same spacing and estimator) whose sets join the choice unrun
 CAL_INCLUDE ?=
+# the state the final length is taken in: rest (on the anvil) or unloaded (after the rebound; model.md §9)
+CAL_FINAL_STATE ?= rest
 # 54 runs: at the default's 0.57 mm they would take ~27 min on 2 cores, so the default calibrates at
 # 0.8 mm (face diameter ~2 % above the converged one there: bench/results/solver_study/study.md)
 CAL_SPACING_quick   := $(SPACING_quick)
@@ -140,7 +142,7 @@ $(CAL): $(CAL_EOS) $(TABLE) $(SOLVER_TEMPLATE) $(BIN)/sph-taylor $(ROOT)/pipelin
 	@$(PYTHON) $(ROOT)/pipelines/scripts/calibrate.py --table $(TABLE) --template $(SOLVER_TEMPLATE) --eos $(CAL_EOS) \
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacing $(CAL_SPACING) $(foreach p,$(CAL_PARAMS),--param $(p)) \
 	  --hold-out $(CAL_HOLDOUT) --seeds $(CAL_SEEDS) --diameter $(CAL_DIAMETER) --cv-k $(CAL_CV_K) \
-	  $(foreach f,$(CAL_INCLUDE),--include $(f)) --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
+	  --final-state $(CAL_FINAL_STATE) $(foreach f,$(CAL_INCLUDE),--include $(f)) --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== calibrate FAILED: see $(@D)/calibrate.log"; exit 1; }
 
 # The reading choices beside A_I on the shipped EOS at h = 0.8 mm (about 40 min on 2 cores), then A_I about the

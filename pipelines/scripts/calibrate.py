@@ -61,7 +61,11 @@ def stats(rs):
 def objective(st):
     return st["mean_abs_err_dL"] + st["mean_abs_err_eps"]
 
-def included_rows(path, names, seeds, spacing, diameter, rows):
+def final_state_of(head):
+    """The final-length state a calibration.csv's comment line names (files before the key: at rest)."""
+    return "unloaded" if "final length unloaded" in head else "rest"
+
+def included_rows(path, names, seeds, spacing, diameter, rows, final_state="rest"):
     """(vals, table row, seed, Lf, Df) of an earlier sweep's calibration.csv, for the sets over `names`."""
     with open(path) as f:
         head = f.readline()
@@ -73,6 +77,8 @@ def included_rows(path, names, seeds, spacing, diameter, rows):
         raise ValueError("line 1: expected the comment calibrate.py writes (spacing, diameter estimator)")
     if abs(sp - spacing) > 1e-12 or di != diameter:
         raise ValueError("spacing %g m, diameter %s: this sweep is at %g m, %s" % (sp, di, spacing, diameter))
+    if final_state_of(head) != final_state:
+        raise ValueError("final length %s: this sweep takes it %s" % (final_state_of(head), final_state))
     by_v = {float(r["velocity_m_s"]): r for r in rows}
     fixed = {"velocity_m_s", "seed", "held_out", "Lf_mm", "Df_mm", "err_L", "err_D", "err_dL", "err_eps"}
     value = lambda t: {"True": True, "False": False}.get(t, parse_value(t))  # csv writes Python's booleans
@@ -111,6 +117,9 @@ def main():
                          "(of the sets and seeds swept here, or other sets) join the choice and the cross-validation "
                          "and are not run again (a key it lacks has Table 1's value)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--final-state", choices=("rest", "unloaded"), default="rest",
+                    help="the state the final length is taken in (scene time/final_state, docs/model.md §9): at rest "
+                         "on the anvil, or the free rod's mean after the rebound (what the experiments measure)")
     a = ap.parse_args()
     if not a.param:
         a.param = ["A_I=1,2,3,4,5,6"]
@@ -133,7 +142,7 @@ def main():
     included = []
     for path in a.include:
         try:
-            included += included_rows(path, names, seeds, a.spacing, a.diameter, rows)
+            included += included_rows(path, names, seeds, a.spacing, a.diameter, rows, a.final_state)
         except ValueError as e:
             ap.error("--include %s: %s" % (path, e))
     provided, unique = set(), []
@@ -145,7 +154,8 @@ def main():
     included = unique
     runs, index = [], []
     for vals in sets:
-        tag = "_".join("%s%s" % (n, v) for n, v in zip(names, vals))
+        # the state is in the folder's name, so that a sweep taken the other way keeps its runs
+        tag = "_".join("%s%s" % (n, v) for n, v in zip(names, vals)) + ("_unloaded" if a.final_state == "unloaded" else "")
         for r in rows:
             for seed in seeds:
                 if (vals, float(r["velocity_m_s"]), seed) in provided:
@@ -153,6 +163,8 @@ def main():
                 s = shot_scene(tmpl, r, a.eos)
                 s["description"] = "calibration %s: Table A1 shot at %s m/s, seed %d" % (tag, r["velocity_m_s"], seed)
                 sweep.set_key(s, "particles.spacing_m", a.spacing)
+                if a.final_state == "unloaded":
+                    sweep.set_key(s, "time.final_state", "unloaded")
                 s["orientation_seed"] = seed
                 for n, v in zip(names, vals):
                     sweep.set_key(s, PARAMS[n][0], v)
@@ -178,6 +190,10 @@ def main():
         per_shot.setdefault(vals, {}).setdefault(v, (r, []))[1].append((Lf, Df))
     for (vals, r, seed), (_, d) in zip(index, runs):
         s = results[d]
+        if a.final_state == "unloaded" and s.get("final_length_state") != "unloaded":
+            print("calibrate: %s: %s before one free period after the rod left the anvil: its final length is not "
+                  "unloaded; raise time/end_time_s in the template" % (d, s.get("end_reason")), file=sys.stderr)
+            return 1
         record(vals, r, seed, s["final_length_mm"], diameter_of(s, a.diameter))
     for vals, r, seed, Lf, Df in included:
         if vals not in sets:
@@ -228,8 +244,9 @@ def main():
                "radial_strain_half_range_rel": (max(epss) - min(epss)) / 2 / statistics.fmean(epss) if near else None}
     tmp = os.path.join(a.out, "calibration.csv.tmp")
     with open(tmp, "w", newline="") as f:
-        f.write("# calibration sweep at spacing %g m, diameter estimator %s; lengths mm; err = (model - experiment)/experiment; "
-                "dL = L0 - Lf, eps = Df/D0 - 1; held_out = 1: not used for the final choice\n" % (a.spacing, a.diameter))
+        f.write("# calibration sweep at spacing %g m, diameter estimator %s; final length %s; lengths mm; err = (model - experiment)/experiment; "
+                "dL = L0 - Lf, eps = Df/D0 - 1; held_out = 1: not used for the final choice\n" % (
+                    a.spacing, a.diameter, "unloaded" if a.final_state == "unloaded" else "at rest"))
         w = csv.DictWriter(f, fieldnames=list(table[0]))
         w.writeheader()
         w.writerows(table)
@@ -242,13 +259,14 @@ def main():
                                                "dL_over_L0": dict(zip(("c", "n"), floor[2]["shortening"])),
                                                "eps": dict(zip(("c", "n"), floor[2]["radial_strain"])),
                                                "velocity_unit": "m/s"} if floor else None, "held_out_velocities_m_s": sorted(held), "spacing_m": a.spacing,
-           "seeds": seeds, "diameter_estimator": a.diameter,
+           "seeds": seeds, "diameter_estimator": a.diameter, "final_length_state": a.final_state,
            "objective": "mean |err dL| + mean |err eps| over the fit shots (dL = L0 - Lf, eps = Df/D0 - 1), seed-averaged"}
     sweep.write_json_atomic(out, os.path.join(a.out, "best.json"))
     pct = lambda st, k: "%.1f%%" % (100 * st[k]) if st else "-"
     with open(os.path.join(a.out, "calibration.md"), "w") as f:
         f.write("Errors against the experiments (mean |error| over shots; Df by the `%s` estimator; %d seed(s) per shot; "
-                "spacing %g m).\n\n" % (a.diameter, len(seeds), a.spacing))
+                "spacing %g m; final length %s).\n\n" % (a.diameter, len(seeds), a.spacing,
+                                                          "unloaded" if a.final_state == "unloaded" else "at rest"))
         L0_of = {float(r["velocity_m_s"]): float(r["L0_exp_mm"]) for r in rows}
         def exponent(rs):  # n of dL/L0 = c v^n over the shots, the measure of the power-law baseline
             if len(rs) < 2:

@@ -3,6 +3,7 @@
 sets and its runs are not run again, a key the earlier sweep did not sweep takes Table 1's value, and a file
 from another spacing or estimator, or one that fixed an unswept key away from Table 1, is refused naming the
 file's line. Exit status 1 on a failed check."""
+import json
 import os
 import subprocess
 import sys
@@ -48,6 +49,13 @@ with tempfile.TemporaryDirectory() as d:
     q = csv_file(d, "b.csv", HEAD, ["A_I", "rhoI0_per_system"], ["3,False,37.8,1,0,39.5,8.4,0,0,0,0"])
     e = refused(cal.included_rows, q, ["A_I"], [1], 4e-4, "caliper", rows)
     check("an unswept key away from Table 1 is refused with its line", e is not None and "line 3: rhoI0_per_system" in e)
+    e = refused(cal.included_rows, p, ["A_I"], [1], 4e-4, "caliper", rows, "unloaded")
+    check("a file taken at rest is refused by an unloaded sweep", e is not None and "final length rest" in e)
+    u = csv_file(d, "u.csv", HEAD.replace("caliper;", "caliper; final length unloaded;"), ["A_I", "rhoI0_per_system"],
+                 ["3,True,37.8,1,0,39.6,8.4,0,0,0,0"])
+    check("an unloaded file joins an unloaded sweep", len(cal.included_rows(u, ["A_I"], [1], 4e-4, "caliper", rows, "unloaded")) == 1)
+    e = refused(cal.included_rows, u, ["A_I"], [1], 4e-4, "caliper", rows)
+    check("and is refused by one at rest", e is not None and "final length unloaded" in e)
     r = csv_file(d, "c.csv", "A_I\n", [], [])
     e = refused(cal.included_rows, r, ["A_I"], [1], 4e-4, "caliper", rows)
     check("a file without calibrate.py's comment line is refused", e is not None and "line 1" in e)
@@ -83,4 +91,15 @@ with tempfile.TemporaryDirectory() as d:
     out = open(os.path.join(d, "out", "calibration.md")).read() if p.returncode == 0 else ""
     row = next((l for l in out.splitlines() if l.startswith("| %s " % shots[0]["velocity_m_s"])), "")
     check("the shot's Lf is the mean of the included and the run seed: " + row, "37.500 +- 0.500" in row)
+    # unloaded: each run's scene asks for it, its folder says so, and a summary taken otherwise is an error
+    p = subprocess.run([sys.executable, os.path.join(SCRIPTS, "calibrate.py"), "--table", table,
+                        "--template", os.path.join(ROOT, "solver", "scenes", "taylor_92.6_coarse.json"), "--eos", "none.ANNp",
+                        "--sph-taylor", fake, "--out", os.path.join(d, "out"), "--spacing", "4e-4", "--param", "A_I=3",
+                        "--seeds", "1", "--diameter", "caliper", "--final-state", "unloaded", "--jobs", "1"],
+                       env=env, capture_output=True, text=True)
+    sc = os.path.join(d, "out", "A_I3_unloaded", "v37.8", "scene.json")
+    check("an unloaded sweep's scenes ask for it, in their own folders",
+          os.path.exists(sc) and json.load(open(sc))["time"]["final_state"] == "unloaded")
+    check("a run whose length is not unloaded stops the choice: " + p.stderr[-200:],
+          p.returncode == 1 and "its final length is not unloaded" in p.stderr)
 finish()
