@@ -136,6 +136,9 @@ def main():
     if not held <= {float(r["velocity_m_s"]) for r in rows}:
         ap.error("--hold-out %s: not all are Table A1 velocities" % a.hold_out)
     tmpl = json.load(open(a.template))
+    if tmpl.get("time", {}).get("final_state", a.final_state) != a.final_state:
+        ap.error("--template %s: /time/final_state is %s, --final-state %s: say it once, with --final-state" % (
+            a.template, tmpl["time"]["final_state"], a.final_state))
     os.makedirs(a.out, exist_ok=True)
     sets = list(itertools.product(*values))
     # an earlier sweep's runs: used as they are, not run again
@@ -269,10 +272,10 @@ def main():
                                                           "unloaded" if a.final_state == "unloaded" else "at rest"))
         L0_of = {float(r["velocity_m_s"]): float(r["L0_exp_mm"]) for r in rows}
         def exponent(rs):  # n of dL/L0 = c v^n over the shots, the measure of the power-law baseline
-            if len(rs) < 2:
+            y = [1 - x["Lf_mm"] / L0_of[x["velocity_m_s"]] for x in rs]
+            if len(rs) < 2 or min(y) <= 0:  # a shot that did not shorten has no power law
                 return "-"
-            return "%.2f" % power_law_floor.fit([x["velocity_m_s"] for x in rs],
-                                                [1 - x["Lf_mm"] / L0_of[x["velocity_m_s"]] for x in rs])[1]
+            return "%.2f" % power_law_floor.fit([x["velocity_m_s"] for x in rs], y)[1]
         f.write("| %s | fit: dL | fit: eps | all: dL | all: eps | all: Lf | all: Df | all: max dL | all: max eps | n |\n" % " | ".join(names))
         f.write("|" + "---|" * (len(names) + 9) + "\n")
         for vals in sorted(sets, key=str):

@@ -20,7 +20,9 @@ def _best_c(a):
 
 
 def fit(v, y, n_lo=0.0, n_hi=5.0, step=1e-3):
-    """(c, n) minimising mean |c v^n / y - 1|: exact in c for each n, a grid in n refined once."""
+    """(c, n) minimising mean |c v^n / y - 1| (every y > 0): exact in c for each n, a grid in n refined once."""
+    if min(y) <= 0:
+        raise ValueError("a power law needs every value positive: %s" % min(y))
     def score(n):
         a = [vi ** n / yi for vi, yi in zip(v, y)]
         c = _best_c(a)

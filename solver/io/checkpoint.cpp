@@ -55,6 +55,7 @@ void write_state(h5::File& f, const run::RunState& s) {
   f.set_attr("/", "free_since_s", s.stats.free_since);
   f.set_attr("/", "free_until_s", s.stats.free_until);
   f.set_attr("/", "free_length_integral_m_s", s.stats.free_length_integral);
+  f.set_attr("/", "free_length_time_s", s.stats.free_length_time);
 }
 
 // Every value is checked before it reaches the run: a corrupt or hand-edited checkpoint is an error
@@ -89,6 +90,15 @@ void read_state(const h5::File& f, run::RunState& s) {
     s.stats.free_since = value("free_since_s", -1, big);
     s.stats.free_until = value("free_until_s", -1, big);
     s.stats.free_length_integral = value("free_length_integral_m_s", 0, big);
+    s.stats.free_length_time = value("free_length_time_s", 0, big);
+    const auto& st = s.stats;
+    const bool free = st.free_since >= 0;
+    if (free ? !(st.free_since <= s.clock.time && st.free_until > st.free_since &&
+                 st.free_length_time <= (s.clock.time - st.free_since) * (1 + 1e-9))  // sums of the same steps
+             : !(st.free_until < 0 && st.free_length_integral == 0 && st.free_length_time == 0))
+      throw InputError(f.path() + ": attributes /free_since_s, /free_until_s, /free_length_time_s, /free_length_integral_m_s: "
+                       "expected a window that opened before /time_s, ends after it opened and has not run longer "
+                       "than it has been open (or, before the rod left the anvil, -1, -1, 0, 0)");
   }
 }
 

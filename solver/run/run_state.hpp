@@ -30,11 +30,12 @@ struct RunStats {
   double peak_face_strain_rate = 0;   // 1/s, radial strain rate at the impact face
   double peak_temperature = 0;        // K, sampled every kPeakSampleSteps steps
   // The free rod (scene final_state "unloaded", model.md §9): when it left the anvil (< 0: not yet),
-  // when its averaging window of one longitudinal period ends, and the integral of its length over
-  // the window so far.
+  // when its averaging window of one longitudinal period ends, the integral of its length over the
+  // window so far and the time that integral spans.
   double free_since = -1;             // s
   double free_until = -1;             // s
   double free_length_integral = 0;    // m s
+  double free_length_time = 0;        // s
   static constexpr long kPeakSampleSteps = 20;
 };
 

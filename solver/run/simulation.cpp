@@ -158,11 +158,16 @@ bool Simulation::rod_at_rest() const {
   return kinetic_energy() < scene_.stop_kinetic_fraction * energy_.initial_kinetic;
 }
 
-bool Simulation::rod_left_anvil() const {
+bool Simulation::rod_touches_anvil() const {
   double zmin = 1e300;
+  for (std::size_t i = p_.first; i < p_.last; ++i) zmin = std::min(zmin, p_.x[2][i]);
+  return comm_.min(zmin) < anvil_.z_wall + 0.05 * scene_.spacing;
+}
+
+bool Simulation::rod_left_anvil() const {
   bool falling = false;
-  for (std::size_t i = p_.first; i < p_.last; ++i) zmin = std::min(zmin, p_.x[2][i]), falling |= p_.v[2][i] < 0;
-  if (comm_.min(zmin) < anvil_.z_wall + 0.05 * scene_.spacing) return false;
+  for (std::size_t i = p_.first; i < p_.last; ++i) falling |= p_.v[2][i] < 0;
+  if (rod_touches_anvil()) return false;
   if (comm_.any(falling)) return false;
   return clock_.steps > 0;
 }
@@ -253,6 +258,10 @@ std::optional<Failure> Simulation::step() {
 // ratios near 1/3 (copper 0.34: 2 %); the overtones, of periods T/3, T/5, ..., average out too.
 void Simulation::record_free_flight(double dt) {
   if (scene_.final_state != scene::FinalState::unloaded) return;
+  if (stats_.free_since >= 0 && rod_touches_anvil()) {  // back on the anvil: not free, the window starts again
+    stats_.free_since = stats_.free_until = -1;
+    stats_.free_length_integral = stats_.free_length_time = 0;
+  }
   if (stats_.free_since < 0) {
     if (clock_.steps <= 10 || !rod_left_anvil()) return;
     double cmax = 0;
@@ -261,7 +270,10 @@ void Simulation::record_free_flight(double dt) {
     stats_.free_until = clock_.time + 2 * rod_length() / comm_.max(cmax);
     return;
   }
-  if (clock_.time - dt < stats_.free_until) stats_.free_length_integral += rod_length() * dt;
+  if (clock_.time - dt < stats_.free_until) {
+    stats_.free_length_integral += rod_length() * dt;
+    stats_.free_length_time += dt;
+  }
 }
 
 void Simulation::record_face_rate() {

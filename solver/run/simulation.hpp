@@ -86,10 +86,13 @@ class Simulation {
   const PhaseTimes& phase_times() const { return times_; }
   bool rod_at_rest() const;     // collective
   bool rod_left_anvil() const;  // collective
+  bool rod_touches_anvil() const;  // collective: a particle within 0.05 h of the anvil's standoff plane
   // scene final_state "unloaded" (model.md §9): one free period after the rod left the anvil has passed,
   // and the rod's mean length over it (m)
-  bool free_period_done() const { return stats_.free_since >= 0 && clock_.time >= stats_.free_until; }
-  double free_mean_length() const { return stats_.free_length_integral / (clock_.time - stats_.free_since); }
+  bool free_period_done() const {
+    return stats_.free_since >= 0 && clock_.time >= stats_.free_until && stats_.free_length_time > 0;
+  }
+  double free_mean_length() const { return stats_.free_length_integral / stats_.free_length_time; }
   const sph::NeighbourList& neighbours() const { return nl_; }
   // Bytes this rank holds per kind of array (allocated capacity), for the memory accounts.
   std::vector<std::pair<std::string, std::size_t>> storage_bytes() const;

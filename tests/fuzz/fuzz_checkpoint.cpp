@@ -56,7 +56,8 @@ struct Setup {
     }
     attributes = {"time_s", "step", "last_dt_s", "energy_initial_J", "energy_stored_J", "energy_anvil_loss_J",
                   "initial_kinetic_J", "gauge_dz_m", "gauge_dd_m", "eos_out_of_range_queries", "plasticity_substeps",
-                  "neighbour_builds", "peak_face_strain_rate_per_s", "peak_temperature_K", "particles", "material",
+                  "neighbour_builds", "peak_face_strain_rate_per_s", "peak_temperature_K", "free_since_s", "free_until_s",
+                  "free_length_integral_m_s", "free_length_time_s", "particles", "material",
                   "scene", "scene_canonical", "scene_sha256", "eos_file", "eos_sha256"};
   }
   ~Setup() { fs::remove_all(dir); }

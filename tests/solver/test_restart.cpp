@@ -149,6 +149,15 @@ TEST(SphTaylorRestart, ARestartInsideTheUnloadedWindowGivesTheUnsplitLength) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(summary(dir / "split")["final_length_state"], "at the stop");
   EXPECT_NE(r.output.find("warning: end time reached before one free period"), std::string::npos) << r.output;
+  {  // a window that ends before it opened is refused, not divided by
+    fs::copy(dir / "split/checkpoint.h5", dir / "kept.h5");
+    auto f = h5::File::open_rw((dir / "split/checkpoint.h5").string());
+    f.set_attr("/", "free_until_s", f.attr_double("/", "free_since_s") - 1e-6);
+  }
+  r = run_sph(full, dir / "split", " --restart");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.h5: attributes /free_since_s, /free_until_s"), std::string::npos) << r.output;
+  fs::rename(dir / "kept.h5", dir / "split/checkpoint.h5");
   r = run_sph(full, dir / "split", " --restart");
   ASSERT_EQ(r.code, 0) << r.output;
   expect_same_summary(s1, summary(dir / "split"));
