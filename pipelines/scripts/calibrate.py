@@ -140,6 +140,7 @@ def main():
         ap.error("--template %s: /time/final_state is %s, --final-state %s: say it once, with --final-state" % (
             a.template, tmpl["time"]["final_state"], a.final_state))
     os.makedirs(a.out, exist_ok=True)
+    state_words = "unloaded" if a.final_state == "unloaded" else "at rest"  # the files' comment lines
     sets = list(itertools.product(*values))
     # an earlier sweep's runs: used as they are, not run again
     included = []
@@ -249,7 +250,7 @@ def main():
     with open(tmp, "w", newline="") as f:
         f.write("# calibration sweep at spacing %g m, diameter estimator %s; final length %s; lengths mm; err = (model - experiment)/experiment; "
                 "dL = L0 - Lf, eps = Df/D0 - 1; held_out = 1: not used for the final choice\n" % (
-                    a.spacing, a.diameter, "unloaded" if a.final_state == "unloaded" else "at rest"))
+                    a.spacing, a.diameter, state_words))
         w = csv.DictWriter(f, fieldnames=list(table[0]))
         w.writeheader()
         w.writerows(table)
@@ -268,8 +269,7 @@ def main():
     pct = lambda st, k: "%.1f%%" % (100 * st[k]) if st else "-"
     with open(os.path.join(a.out, "calibration.md"), "w") as f:
         f.write("Errors against the experiments (mean |error| over shots; Df by the `%s` estimator; %d seed(s) per shot; "
-                "spacing %g m; final length %s).\n\n" % (a.diameter, len(seeds), a.spacing,
-                                                          "unloaded" if a.final_state == "unloaded" else "at rest"))
+                "spacing %g m; final length %s).\n\n" % (a.diameter, len(seeds), a.spacing, state_words))
         L0_of = {float(r["velocity_m_s"]): float(r["L0_exp_mm"]) for r in rows}
         def exponent(rs):  # n of dL/L0 = c v^n over the shots, the measure of the power-law baseline
             y = [1 - x["Lf_mm"] / L0_of[x["velocity_m_s"]] for x in rs]

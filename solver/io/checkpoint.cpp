@@ -160,7 +160,6 @@ void write_checkpoint(const std::string& path, const parallel::Comm& c, const Ow
 }
 
 namespace {
-h5::File open_checkpoint(const std::string& path) { return h5::File::open_read(path); }
 
 CheckpointRecord record_of(const h5::File& f) {
   const std::string& path = f.path();
@@ -178,11 +177,11 @@ CheckpointRecord record_of(const h5::File& f) {
 }
 }  // namespace
 
-CheckpointRecord read_checkpoint_record(const std::string& path) { return record_of(open_checkpoint(path)); }
+CheckpointRecord read_checkpoint_record(const std::string& path) { return record_of(h5::File::open_read(path)); }
 
 run::RunState read_checkpoint(const std::string& path, const OwnedParticles& stored, sph::Particles& p,
                               material::Material& m) {
-  const auto f = open_checkpoint(path);
+  const auto f = h5::File::open_read(path);
   const CheckpointRecord r = record_of(f);
   if (r.particles != p.total || r.material != m.name())
     throw InputError(path + ": checkpoint was written for another scene: " + std::to_string(r.particles) + " " +

@@ -71,7 +71,8 @@ ShotOutcome run_shot(run::Simulation& sim, const std::string& dir, bool resumed,
                                        ? measure::measure_shape(whole, sc.length, sc.diameter, sc.spacing)
                                        : measure::ShotShape{};
   out.summary = shot_summary(sim, shape, out.end_reason, wall.seconds(), outputs.seconds());
-  if (sim.comm().rank() == 0 && sc.final_state == scene::FinalState::unloaded && !sim.free_period_done())
+  if (sim.comm().rank() == 0 && sc.final_state == scene::FinalState::unloaded &&
+      out.summary["final_length_state"] != "unloaded")
     std::fprintf(stderr,
                  "sph-taylor: warning: %s before one free period after the rod left the anvil: final_length_mm is "
                  "the length at the stop, not unloaded (raise /time/end_time_s or /time/max_steps)\n",
