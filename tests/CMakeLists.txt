@@ -11,7 +11,7 @@ target_compile_definitions(test_eos PRIVATE EOS_QUERY_EXE="$<TARGET_FILE:eos-que
 add_dependencies(test_eos eos-query)
 gtest_discover_tests(test_eos DISCOVERY_TIMEOUT 60 PROPERTIES LABELS eos)
 
-add_executable(test_common common/test_common.cpp common/test_hdf5_hostile.cpp)
+add_executable(test_common common/test_common.cpp common/test_hdf5_hostile.cpp common/test_aligned_allocator.cpp)
 target_link_libraries(test_common PRIVATE annsph_eos annsph_hdf5 annsph_test_support GTest::gtest_main)
 gtest_discover_tests(test_common DISCOVERY_TIMEOUT 60 PROPERTIES LABELS common)
 

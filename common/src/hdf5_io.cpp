@@ -166,7 +166,7 @@ void write_1d(File& f, hid_t file, const std::string& dset, hid_t type, const vo
 }
 }  // namespace
 
-void File::write(const std::string& dset, const std::vector<double>& v, const std::string& units) {
+void File::write(const std::string& dset, std::span<const double> v, const std::string& units) {
   checked_.erase(dset);
   ensure_group(dset.substr(0, dset.rfind('/')));
   write_1d(*this, id(), dset, H5T_NATIVE_DOUBLE, v.data(), v.size());

@@ -21,6 +21,9 @@ inline void leaky_softplus(double z, double& f, double& slope) {
   f = kLeakySlope * z + (1.0 - kLeakySlope) * (std::max(z, 0.0) + std::log1p(e) - kLn2);
 }
 
+// packed_cols_: the weights start on the cache line after the biases
+constexpr size_t bias_stride(int nout) { return (static_cast<size_t>(nout) + 7) / 8 * 8; }
+
 constexpr int kStackWidth = 64;  // scalar path keeps buffers on the stack up to this width
 constexpr int kStackInputs = 4;
 
@@ -154,12 +157,19 @@ void AnnNet::set_parameters(const Eigen::VectorXd& p) {
 
 void AnnNet::rebuild_packed() {
   packed_rows_.clear();
+  packed_cols_.clear();
   max_width_ = *std::max_element(sizes_.begin(), sizes_.end());
-  for (const auto& w : weights_) {
+  for (size_t j = 0; j < weights_.size(); ++j) {
+    const Eigen::MatrixXd& w = weights_[j];
     std::vector<double> rm(static_cast<size_t>(w.size()));
     for (int k = 0; k < w.rows(); ++k)
       for (int m = 0; m < w.cols(); ++m) rm[static_cast<size_t>(k) * w.cols() + m] = w(k, m);
     packed_rows_.push_back(std::move(rm));
+    const size_t pad = bias_stride(static_cast<int>(w.rows()));
+    std::vector<double, AlignedAllocator<double, kCacheLine>> cm(pad + static_cast<size_t>(w.size()), 0.0);
+    std::copy_n(biases_[j].data(), w.rows(), cm.data());
+    std::copy_n(w.data(), w.size(), cm.data() + pad);  // Eigen's storage is column-major
+    packed_cols_.push_back(std::move(cm));
   }
 }
 
@@ -167,7 +177,7 @@ void AnnNet::rebuild_packed() {
 // (for two inputs this is cheaper than one reverse sweep per output and gives the same values).
 ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* jac) const {
   const int n1 = inputs(), nL = outputs(), W = max_width_;
-  double sa[kStackWidth], sb[kStackWidth], ta[kStackWidth * kStackInputs], tb[kStackWidth * kStackInputs];
+  alignas(kCacheLine) double sa[kStackWidth], sb[kStackWidth], ta[kStackWidth * kStackInputs], tb[kStackWidth * kStackInputs];
   std::vector<double> heap;
   double *cur = sa, *nxt = sb, *tcur = ta, *tnxt = tb;
   if (W > kStackWidth || n1 > kStackInputs) {
@@ -185,8 +195,8 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate(const double* x, double* y, double* ja
   const int nlayers = static_cast<int>(weights_.size());
   for (int j = 0; j < nlayers; ++j) {
     const int nin = sizes_[j], nout = sizes_[j + 1];
-    const double* w = weights_[j].data();  // Eigen's column-major storage is the layout the kernel wants
-    const double* b = biases_[j].data();
+    const double* b = packed_cols_[j].data();
+    const double* w = b + bias_stride(nout);
     switch (nout) {  // width-specialised kernels, inlined into each target clone
       case 3: layer_scalar<3>(nout, nin, w, b, cur, nxt, nt, tcur, tnxt, W); break;
       case 8: layer_scalar<8>(nout, nin, w, b, cur, nxt, nt, tcur, tnxt, W); break;
@@ -229,7 +239,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, d
   const int nt = jac ? n1 : 0;
   const int ld = kBlock * (1 + nt);
   const int nlayers = static_cast<int>(weights_.size());
-  std::vector<double> buf(static_cast<size_t>(2) * W * ld);
+  BlockBuffer buf(static_cast<size_t>(2) * W * ld);
   double* cur = buf.data();
   double* nxt = cur + static_cast<size_t>(W) * ld;
 

@@ -107,19 +107,20 @@ void read_state(const h5::File& f, run::RunState& s) {
 // A field: its length is checked before anything is read, then every value is finite. A field with one
 // value per particle is read for this rank's stored particles only (io/particle_h5.hpp); any other
 // (empty, or of another length) whole.
-std::vector<double> read_field(const h5::File& f, const std::string& name, const OwnedParticles& stored,
+sph::Field read_field(const h5::File& f, const std::string& name, const OwnedParticles& stored,
                                std::size_t n_local, std::size_t n) {
   const long len = f.length(name);
   const bool per_particle = n == n_local;
   const std::size_t want = per_particle ? static_cast<std::size_t>(stored.total) : n;
   if (len < 0 || static_cast<std::size_t>(len) != want)
     throw InputError(f.path() + ": " + name + ": " + std::to_string(len) + " values, expected " + std::to_string(want));
-  std::vector<double> v;
+  sph::Field v;
   if (per_particle) {
     v.assign(n, 0.0);
     read_particle_field(f, name, stored, [&](std::size_t i, double x) { v[i] = x; });
   } else {
-    v = f.read(name);
+    const std::vector<double> whole = f.read(name);
+    v.assign(whole.begin(), whole.end());
   }
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
@@ -200,7 +201,7 @@ run::RunState read_checkpoint(const std::string& path, const OwnedParticles& sto
   s.eos_state = f.exists("/eos/T");
   if (s.eos_state)
     for (auto& n : eos_fields(p)) named.push_back({"eos/" + n.name, n.f, n.units});
-  std::vector<std::vector<double>> values;
+  std::vector<sph::Field> values;
   for (const auto& n : named) values.push_back(read_field(f, "/" + n.name, stored, p.n, n.f->size()));
   if (f.exists("/neighbours/x_build_z")) {
     const char* ax = "xyz";

@@ -162,7 +162,7 @@ void write_particle_field(h5::File& f, const parallel::Comm& c, const std::strin
 }
 
 void write_particle_field(h5::File& f, const parallel::Comm& c, const std::string& dset, const OwnedParticles& o,
-                          const sph::Field& v, const std::string& units) {
+                          std::span<const double> v, const std::string& units) {
   write_particle_field(f, c, dset, o, 1, [&](std::size_t i, double* out) { *out = v[i]; }, units);
 }
 

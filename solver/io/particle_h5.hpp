@@ -6,6 +6,7 @@
 // same calls serve ranks that store only their own particles and their halo.
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,7 @@ void write_particle_field(h5::File& f, const parallel::Comm& c, const std::strin
                           const std::string& units);
 // One field of the particle arrays, 1-D.
 void write_particle_field(h5::File& f, const parallel::Comm& c, const std::string& dset, const OwnedParticles& o,
-                          const sph::Field& v, const std::string& units);
+                          std::span<const double> v, const std::string& units);
 
 // This rank's particles of a 1-D dataset of length o.total: store(i, value) for local particle i.
 // Throws InputError when the dataset is missing or has another length.

@@ -100,7 +100,7 @@ void Comm::sum(std::span<ExactSum> s) const {
   for (std::size_t i = 0; i < s.size(); ++i) s[i] = ExactSum::unpack(words.data() + i * ExactSum::kWords);
 }
 
-void Comm::gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
+void Comm::gather(const double* mine, std::size_t count, AlignedDoubles& whole, const std::vector<Range>& ranges,
                   int root) const {
   if (serial()) {
     whole.assign(mine, mine + count);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "annsph/common/aligned_allocator.hpp"
 #include "exact_sum.hpp"
 #include "partition.hpp"
 
@@ -52,7 +53,7 @@ class Comm {
   void sum(std::span<ExactSum> s) const;
   // Root ends with the whole field (of ranges.back().last values, in global-id order): rank r sends
   // its `count` values of the ids [ranges[r].first, ranges[r].last).
-  void gather(const double* mine, std::size_t count, std::vector<double>& whole, const std::vector<Range>& ranges,
+  void gather(const double* mine, std::size_t count, AlignedDoubles& whole, const std::vector<Range>& ranges,
               int root) const;
 
   // Wall seconds this rank spent inside MPI (waiting for the others included), shared by copies.

@@ -13,7 +13,7 @@ bool near(const double* a, const double* b, double reach) {
 }
 }  // namespace
 
-void Halo::plan(const Comm& comm, std::size_t first, std::size_t last, std::size_t base, const std::vector<double>& z,
+void Halo::plan(const Comm& comm, std::size_t first, std::size_t last, std::size_t base, std::span<const double> z,
                 double reach) {
   peers_.clear();
   received_.clear();
@@ -66,7 +66,7 @@ std::size_t Halo::sent() const {
   return s;
 }
 
-void Halo::exchange(const Comm& comm, std::span<std::vector<double>* const> fields) const {
+void Halo::exchange(const Comm& comm, std::span<AlignedDoubles* const> fields) const {
   if (comm.serial() || peers_.empty()) return;
   const MpiTimer timer(comm);
   const std::size_t nf = fields.size();

@@ -19,7 +19,7 @@ class Halo {
  public:
   // z: the axis coordinate by local index; this rank owns the local indices [first, last), local
   // index i being global id base + i. Leaves the lists as global ids until localise().
-  void plan(const Comm& comm, std::size_t first, std::size_t last, std::size_t base, const std::vector<double>& z,
+  void plan(const Comm& comm, std::size_t first, std::size_t last, std::size_t base, std::span<const double> z,
             double reach);
   // The global ids the halo spans, [lo, hi) (lo = hi: no halo).
   std::size_t lowest() const { return received_.empty() ? 0 : received_.front(); }
@@ -27,7 +27,7 @@ class Halo {
   // The lists in local indices of a storage whose index 0 is global id base.
   void localise(std::size_t base);
   // Owners' values of these fields (each indexed by local index) into the halo copies.
-  void exchange(const Comm& comm, std::span<std::vector<double>* const> fields) const;
+  void exchange(const Comm& comm, std::span<AlignedDoubles* const> fields) const;
   // The halo's particles, ascending (local indices after localise()).
   const std::vector<std::uint32_t>& received() const { return received_; }
   std::size_t sent() const;

@@ -12,11 +12,11 @@ Range overlap(const Range& a, const Range& b) {
 }  // namespace
 
 std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to, std::size_t base,
-                    std::span<std::vector<double>* const> fields) {
+                    std::span<AlignedDoubles* const> fields) {
   if (comm.serial()) return 0;
   const MpiTimer timer(comm);
   const int me = comm.rank(), nr = comm.size();
-  std::vector<std::vector<double>*> live;
+  std::vector<AlignedDoubles*> live;
   for (auto* f : fields)
     if (!f->empty()) live.push_back(f);
   const std::size_t nf = live.size();

@@ -14,6 +14,6 @@ namespace annsph::parallel {
 // room for its `to` block; the empty ones (state a material does not have) are skipped. Collective.
 // Returns the number of particles this rank received.
 std::size_t migrate(const Comm& comm, const std::vector<Range>& from, const std::vector<Range>& to, std::size_t base,
-                    std::span<std::vector<double>* const> fields);
+                    std::span<AlignedDoubles* const> fields);
 
 }  // namespace annsph::parallel

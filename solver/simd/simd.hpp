@@ -56,11 +56,13 @@ inline Vec<W> load(const double* p) {
 }
 // Lanes [i, i + count) of a field, count <= kLanes; missing lanes repeat the last particle, so
 // they compute something finite that store() then drops.
-inline RealV load(const std::vector<double>& f, std::size_t i, int count) {
+template <class Alloc>
+inline RealV load(const std::vector<double, Alloc>& f, std::size_t i, int count) {
   if (count == kLanes) return load<kLanes>(f.data() + i);
   return RealV([&](auto l) { return f[i + std::min<int>(l, count - 1)]; });
 }
-inline void store(std::vector<double>& f, std::size_t i, int count, const RealV& v) {
+template <class Alloc>
+inline void store(std::vector<double, Alloc>& f, std::size_t i, int count, const RealV& v) {
   if (count == kLanes) return v.copy_to(f.data() + i, stdx::element_aligned);
   for (int l = 0; l < count; ++l) f[i + l] = v[l];
 }

@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "annsph/common/aligned_allocator.hpp"
+
 namespace annsph::sph {
 
-using Field = std::vector<double>;
+using Field = AlignedDoubles;  // on cache lines: the material kernels load whole vectors
 using Vec3Field = std::array<Field, 3>;
 using Tensor = std::array<Field, 9>;
 

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <span>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -48,7 +49,7 @@ struct LevelGuard {
 };
 
 // root-mean-square of a - b over that of b: 0 when bitwise equal
-double field_diff(const std::vector<double>& a, const std::vector<double>& b) {
+double field_diff(std::span<const double> a, std::span<const double> b) {
   double d = 0, m = 0;
   for (std::size_t i = 0; i < b.size(); ++i) d += (a[i] - b[i]) * (a[i] - b[i]), m += b[i] * b[i];
   return m > 0 ? std::sqrt(d / m) : std::sqrt(d);

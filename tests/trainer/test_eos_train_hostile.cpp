@@ -35,7 +35,7 @@ TEST(EosTrainHostile, ZeroLengthDatasetIsAnErrorNotACrash) {
     auto f = h5::File::create(p);
     const char* q[5] = {"rho", "E", "P", "T", "K"};
     const char* u[5] = {"kg/m^3", "J/kg", "Pa", "K", "Pa"};
-    for (int i = 0; i < 5; ++i) f.write(std::string("/dataset/") + q[i], {}, u[i]);
+    for (int i = 0; i < 5; ++i) f.write(std::string("/dataset/") + q[i], std::vector<double>{}, u[i]);
   }
   const auto r = train("--data " + p + " --out " + (dir / "o.ANNp").string());
   EXPECT_EQ(r.code, 2) << r.output;

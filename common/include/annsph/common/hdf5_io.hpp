@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,10 @@ class File {
   void ensure_group(const std::string& group);
   std::vector<std::string> children(const std::string& group) const;
 
-  void write(const std::string& dset, const std::vector<double>& v, const std::string& units);
+  void write(const std::string& dset, std::span<const double> v, const std::string& units);
+  void write(const std::string& dset, const std::vector<double>& v, const std::string& units) {
+    write(dset, std::span<const double>(v), units);
+  }
   void write_u8(const std::string& dset, const std::vector<std::uint8_t>& v, const std::string& units);
   std::vector<double> read(const std::string& dset) const;
   long length(const std::string& dset) const;                 // 1-D datasets only

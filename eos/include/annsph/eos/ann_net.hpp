@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "annsph/common/aligned_allocator.hpp"
+
 namespace annsph::eos {
 
 inline constexpr double kLeakySlope = 0.01;
@@ -84,6 +86,10 @@ class AnnNet {
   std::vector<Eigen::VectorXd> biases_;
   std::vector<Range> in_range_, out_range_;
   std::vector<std::vector<double>> packed_rows_;  // row-major copies for the batched kernel
+  // The scalar kernel's copy of each layer on a cache-line boundary: its biases, padded to a
+  // multiple of 8, then its weights column-major, so a layer of 8, 16 or 32 neurons loads whole
+  // lines (bias_stride(j) doubles before the weights).
+  std::vector<std::vector<double, AlignedAllocator<double, kCacheLine>>> packed_cols_;
   int max_width_ = 0;
   HiddenActivation hidden_ = HiddenActivation::kLeakyRelu;
 };
