@@ -4,6 +4,7 @@
 // rather than stored so that a restarted run measures exactly as an unbroken one.
 #include <vector>
 
+#include "face_check.hpp"
 #include "footprint.hpp"
 #include "sph/particles.hpp"
 
@@ -12,6 +13,7 @@ namespace annsph::measure {
 struct ShotShape {
   Diameters face;                   // m
   std::vector<ProfileRow> profile;  // bottom to top
+  FaceCheck check;                  // whether face measures a footprint
 };
 
 // p: the whole rod (every particle's position current), in the order place_rod built it.

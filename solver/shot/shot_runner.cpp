@@ -77,6 +77,9 @@ ShotOutcome run_shot(run::Simulation& sim, const std::string& dir, bool resumed,
                  "sph-taylor: warning: %s before one free period after the rod left the anvil: final_length_mm is "
                  "the length at the stop, not unloaded (raise /time/end_time_s or /time/max_steps)\n",
                  out.end_reason.c_str());
+  if (sim.comm().rank() == 0 && !shape.check.ok())
+    std::fprintf(stderr, "sph-taylor: warning: %s: final_diameter_mm is not the footprint's diameter (summary.json face_check)\n",
+                 shape.check.problem().c_str());
   if (sim.comm().rank() == 0) {
     write_profile_csv((fs::path(dir) / "profile.csv").string(), shape);
     write_json((fs::path(dir) / "summary.json").string(), out.summary);

@@ -34,6 +34,12 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
       {"final_face_diameter_estimators_mm",
        {{"centre_radius", shape.face.centre * 1e3}, {"mean_caliper", shape.face.caliper * 1e3},
         {"hull_area", shape.face.area * 1e3}}},
+      {"face_check",  // measure/face_check.hpp: whether final_diameter_mm is a footprint's
+       {{"ok", shape.check.ok()}, {"lifted", shape.check.lifted}, {"flanged", shape.check.flanged},
+        {"problem", shape.check.problem()},
+        {"lowest_plane_lift_mm", (shape.check.lowest_plane_z - shape.check.lowest_particle_z) * 1e3},
+        {"widest_plane_diameter_mm", shape.check.widest_diameter * 1e3},
+        {"widest_plane_z_mm", shape.check.widest_z * 1e3}}},
       {"peak_radial_strain_rate_face_per_s", st.peak_face_strain_rate},
       {"peak_temperature_K", std::max(st.peak_temperature, d.max_temperature)},
       {"final_min_density_kg_m3", d.min_density},

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""verify_face.py: each variant's row in face.md with its profile's lowest plane and largest diameter, and a variant that stops with sph-taylor's own diagnostic
+"""verify_face.py: each variant's row in face.md with its profile's lowest plane and largest diameter and sph-taylor's face check, and a variant that stops with sph-taylor's own diagnostic
 (failure.json) reported with its step, not failing the study; the unchanged bar failing does fail it. The solver
 is a stand-in script that writes what sph-taylor writes. Exit status 1 on a failed check."""
 import os
@@ -23,10 +23,12 @@ if name in ('stops', %r):
     sys.exit(3)
 if name == %r:
     sys.exit(2)
-json.dump({'scene': s, 'final_length_mm': 21.5, 'final_diameter_mm': 14.4, 'stop_time_s': 7e-5, 'energy_error': -0.005,
+summary = {'scene': s, 'final_length_mm': 21.5, 'final_diameter_mm': 14.4, 'stop_time_s': 7e-5, 'energy_error': -0.005,
            'end_reason': 'rod at rest', 'wall_time_s': 1,
-           'final_face_diameter_estimators_mm': {'centre_radius': 14.4, 'mean_caliper': 14.2, 'hull_area': 14.1}},
-          open(os.path.join(out, 'summary.json'), 'w'))
+           'final_face_diameter_estimators_mm': {'centre_radius': 14.4, 'mean_caliper': 14.2, 'hull_area': 14.1}}
+if name == 'bulk':  # sph-taylor's verdict (the unchanged bar's summary is one from before the check)
+    summary['face_check'] = {'ok': False, 'lifted': False, 'flanged': True, 'problem': 'a flange'}
+json.dump(summary, open(os.path.join(out, 'summary.json'), 'w'))
 with open(os.path.join(out, 'profile.csv'), 'w') as f:
     f.write('# final profile D(z); SI units\\nz_m,particles,diameter_centre_radius_m,diameter_mean_caliper_m,diameter_hull_area_m\\n'
             '6e-4,10,0.0221,0.0220,0.0219\\n1e-4,10,0.0144,0.0142,0.0141\\n0.02,10,0.0064,0.0064,0.0064\\n')
@@ -50,7 +52,9 @@ with tempfile.TemporaryDirectory() as d:
     r, md = face(d, "none")
     check("a variant stopped with a diagnostic: exit 0 (%s)" % r.stdout.strip()[-200:], r.returncode == 0)
     check("the finished runs have their rows", "| leapfrog | - | 0.80 | 21.500 | 7.200 |" in md and "| bulk |" in md)
-    check("the profile's lowest plane and largest diameter (caliper), in mm", "| 0.10 | 22.00 | -0.005 | rod at rest |" in md)
+    check("the profile's lowest plane and largest diameter (caliper), in mm, and sph-taylor's face check",
+          "| 0.10 | 22.00 | flange | -0.005 | rod at rest |" in md)
+    check("a summary without the face check says so", "| 0.10 | 22.00 | - | -0.005 | rod at rest |" in md)
     check("the stopped one is named with its step and detail",
           "`stops` at h = 0.8 mm stopped at step 77: density = -1" in md and "| stops |" not in md)
 with tempfile.TemporaryDirectory() as d:
