@@ -9,9 +9,19 @@ import argparse, csv, json, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from calibrate import shot_errors
 from make_scenes import parse_seeds, shot_name
+from profiles import face_check_word
 
 def half_range(xs):
     return (max(xs) - min(xs)) / 2
+
+def face_check_cell(runs, seeds):
+    """'ok' when every seed's face is a footprint (summary.json face_check), '-' when no summary has the check,
+    otherwise the seeds whose face is not, e.g. 'seed 2: lifted'."""
+    words = [face_check_word(s) for s in runs]
+    if all(w == "-" for w in words):
+        return "-"
+    bad = ["seed %d: %s" % (k, w) for k, w in zip(seeds, words) if w != "ok"]
+    return "; ".join(bad) if bad else "ok"
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
@@ -66,13 +76,15 @@ def main():
                     "err_L_rigid": round(rigid["err_L"], 5), "err_D_rigid": round(rigid["err_D"], 5),
                     "peak_T_K": round(max(x["peak_temperature_K"] for x in runs), 1),
                     "wall_s": round(sum(x["wall_time_s"] for x in runs), 1),
-                    "particles": runs[0]["particles"], "steps": max(x["steps"] for x in runs)})
+                    "particles": runs[0]["particles"], "steps": max(x["steps"] for x in runs),
+                    "face_check": face_check_cell(runs, a.seeds)})
     tmp = a.out + ".tmp"
     with open(tmp, "w", newline="") as f:
         states = sorted({o["final_length_state"] for o in out})
         f.write("# Taylor shots: experiment and article from Table A1 (Rodionov et al. 2022); lengths mm; err = (model - exp)/exp; "
                 "dL = L0 - Lf, eps = Df/D0 - 1; rigid = a rod that does not deform; annsph: mean over the orientation seeds %s, "
-                "half range beside it, wall_s summed over them; final length taken: %s\n" % (
+                "half range beside it, wall_s summed over them; face_check: whether each seed's face is a footprint (summary.json, "
+                "docs/model.md §9); final length taken: %s\n" % (
                     ",".join(str(k) for k in a.seeds), " and ".join(states)))
         w = csv.DictWriter(f, fieldnames=list(out[0]))
         w.writeheader()

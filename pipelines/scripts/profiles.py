@@ -22,6 +22,17 @@ def read_profile(path):
     return [{k: float(v) for k, v in r.items()} for r in rows]
 
 
+def face_check_word(summary):
+    """sph-taylor's verdict on whether the face is a footprint (summary.json face_check): ok, lifted, flange or
+    both; '-' for a summary from before the check."""
+    c = summary.get("face_check")
+    if c is None:
+        return "-"
+    if c["ok"]:
+        return "ok"
+    return "+".join(w for w, on in (("lifted", c["lifted"]), ("flange", c["flanged"])) if on)
+
+
 def settle_time(ts_path, L0, Lf):
     """First time (s) at which the length is within (1 - SETTLED) of the final shortening of Lf."""
     with open(ts_path) as f:

@@ -217,6 +217,10 @@ def main():
                 r["velocity_m_s"], r["L0_mm"], float(r["Lf_exp_mm"]), r["Lf_article_mm"], ours(r, "Lf"),
                 100 * float(r["err_dL"]), 100 * float(r["err_L"]), float(r["Df_exp_mm"]), r["Df_article_mm"],
                 ours(r, "Df"), 100 * float(r["err_eps"]), 100 * float(r["err_D"]), r["wall_s"]))
+        bad = [(r["velocity_m_s"], r["face_check"]) for r in rows if r.get("face_check", "-") not in ("ok", "-")]
+        if bad:
+            md.append("\n**Face check failed** (docs/model.md §9): the lowest plane is not a footprint, so Df is not the "
+                      "footprint's diameter, in " + "; ".join("%s m/s (%s)" % b for b in bad) + ".")
         md.append("\n| mean (max) |error| | shortening | radial strain | final length | final diameter |")
         md.append("|---|---|---|---|---|")
         for label, suffix in (("annsph", ""), ("the article's model (Table A1, its L0)", "_article"),

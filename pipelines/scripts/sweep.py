@@ -4,7 +4,7 @@ ones already done: a run counts as done when its summary.json (or failure.json, 
 stopped with a diagnostic) records the same scene.
 Used by solver_study.py and calibrate.py; a failed run is reported with its command and log and
 makes the sweep fail after the others have finished (their results are kept)."""
-import csv, json, os, subprocess, sys
+import csv, json, os, subprocess
 from concurrent.futures import ThreadPoolExecutor
 
 def done(scene_path, out_dir):

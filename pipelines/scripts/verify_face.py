@@ -12,7 +12,7 @@ Writes into --out: face.csv, face.md. Resumable (sweep.py). Lengths mm."""
 import argparse, json, math, os, sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep
-from profiles import read_profile
+from profiles import face_check_word, read_profile
 from reproduce import parse_variant
 from verify import FEM_L, FEM_R, ESTIMATORS
 
@@ -70,17 +70,6 @@ def profile_shape(run_dir):
     if not rows:
         return None
     return min(r["z_m"] for r in rows), max(r["diameter_mean_caliper_m"] for r in rows)
-
-
-def face_check_word(summary):
-    """sph-taylor's verdict on whether the face is a footprint (summary.json face_check): ok, lifted, flange or
-    both; '-' for a summary from before the check."""
-    c = summary.get("face_check")
-    if c is None:
-        return "-"
-    if c["ok"]:
-        return "ok"
-    return "+".join(w for w, on in (("lifted", c["lifted"]), ("flange", c["flanged"])) if on)
 
 
 def main():

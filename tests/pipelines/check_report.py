@@ -20,6 +20,9 @@ if not fail:
             fail.append("shot %s: not deformed (Lf %.2f, Df %.2f)" % (r["velocity_m_s"], Lf, Df))
         if abs(float(r["err_L"])) > 0.15 or abs(float(r["err_D"])) > 0.15:
             fail.append("shot %s: off the experiment by more than 15 %%" % r["velocity_m_s"])
+        # sph-taylor's face check (docs/model.md §9): a Taylor rod's face stays a footprint
+        if r.get("face_check") != "ok":
+            fail.append("shot %s: face_check %r, expected 'ok'" % (r["velocity_m_s"], r.get("face_check")))
     s = json.load(open(os.path.join(run, "eos-check/summary.json")))
     if s["validation"]["P"]["mean"] > 0.02:
         fail.append("EOS validation mean error in P above 2 %")

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """make_scenes.py --seeds and collect_shots.py --seeds: one scene per shot and orientation seed, scenes
 rewritten only when their content changes (so Make keeps finished shots), and the shot table's mean and
-half range over the seeds from hand-made summaries; a run of the wrong seed or a missing one is refused."""
+half range over the seeds from hand-made summaries, with the seeds whose face check failed; a run of the wrong
+seed or a missing one is refused."""
 import csv, json, os, subprocess, sys, tempfile
 
 root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -60,7 +61,11 @@ with tempfile.TemporaryDirectory() as d:
         for seed in (1, 2, 3):
             name = "v" + r["velocity_m_s"] if seed == 1 else "v%s_seed%d" % (r["velocity_m_s"], seed)
             os.makedirs(os.path.join(shots, name))
-            json.dump(summary(r["velocity_m_s"], seed), open(os.path.join(shots, name, "summary.json"), "w"))
+            s = summary(r["velocity_m_s"], seed)
+            if r["velocity_m_s"] != "37.8":  # sph-taylor's face check; 37.8 m/s has summaries from before it
+                lifted = r["velocity_m_s"] == "113.6" and seed == 3
+                s["face_check"] = {"ok": not lifted, "lifted": lifted, "flanged": False, "problem": ""}
+            json.dump(s, open(os.path.join(shots, name, "summary.json"), "w"))
     out = os.path.join(d, "results.csv")
     p = run("collect_shots.py", "--table", table, "--shots", shots, "--out", out, "--final-state", "unloaded", "--seeds", "1,3")
     check(p.returncode == 0, "collect_shots --seeds 1,3: rc %d, %s" % (p.returncode, p.stderr))
@@ -80,6 +85,9 @@ with tempfile.TemporaryDirectory() as d:
             check(abs(float(g["err_dL"]) - ((L0 - Lf) / dL - 1)) < 1e-4 and abs(float(g["err_eps"]) - ((Df / D0 - 1) / eps - 1)) < 1e-4,
                   "shot %s: errors %s %s are not the mean's" % (v, g["err_dL"], g["err_eps"]))
         check("seeds 1,3" in open(out).readline(), "the CSV's comment does not name the seeds")
+        face = {v: g["face_check"] for v, g in got.items()}
+        check(face["113.6"] == "seed 3: lifted" and face["37.8"] == "-" and face["92.6"] == "ok",
+              "face_check: the seed whose face lifted, '-' without the check, 'ok': %s" % face)
     # a run of another seed than its name says, and a missing seed
     bad = os.path.join(shots, "v48.5_seed2", "summary.json")
     json.dump(summary("48.5", 2, seed_in_scene=7), open(bad, "w"))
