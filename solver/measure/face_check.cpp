@@ -9,6 +9,7 @@ FaceCheck check_face(std::span<const double> z, const std::vector<ProfileRow>& p
   FaceCheck c;
   c.face_caliper = face.caliper;
   if (z.empty() || profile.empty()) return c;
+  c.checked = true;
   c.lowest_particle_z = *std::min_element(z.begin(), z.end());
   const auto low = std::min_element(profile.begin(), profile.end(), [](const auto& a, const auto& b) { return a.z < b.z; });
   const auto wide = std::max_element(profile.begin(), profile.end(),
@@ -17,13 +18,15 @@ FaceCheck check_face(std::span<const double> z, const std::vector<ProfileRow>& p
   c.widest_diameter = wide->d.caliper;
   c.widest_z = wide->z;
   c.lifted = c.lowest_plane_z - c.lowest_particle_z > kLiftLimit * h;
-  c.flanged = c.widest_diameter > kFlangeLimit * c.face_caliper;
+  // a face of one particle (caliper 0) has no width to compare; its lift is what shows
+  c.flanged = c.face_caliper > 0 && c.widest_diameter > kFlangeLimit * c.face_caliper;
   return c;
 }
 
 std::string FaceCheck::problem() const {
   char b[400];
   std::string s;
+  if (!checked) return "not checked: no particles or no profile";
   if (lifted) {
     std::snprintf(b, sizeof b, "the lowest lattice plane's mean height is %.3g mm above the lowest particle (the face has lifted off)",
                   (lowest_plane_z - lowest_particle_z) * 1e3);

@@ -5,7 +5,8 @@
 // foot under a flange, and a diameter read there can look right on a wrong solution. Two signs,
 // from the final profile (footprint.hpp):
 //   lifted:  the lowest plane's mean height more than h/8 above the lowest particle
-//            (a face flat on the anvil, or flat in flight after a rebound, has the two together);
+//            (a face flat on the anvil, or level in flight after a rebound, has the two together; a
+//            rod tilted in flight reads as lifted, and its face layer is then only part of the face);
 //   flanged: a plane wider (mean caliper) than the face by more than 5 %; a Taylor rod's widest
 //            section is its face.
 #include <span>
@@ -25,8 +26,9 @@ struct FaceCheck {
   double widest_diameter = 0;    // m, mean caliper of the widest plane
   double widest_z = 0;           // m, its mean height
   double face_caliper = 0;       // m, the face's mean caliper diameter
+  bool checked = false;  // false without particles or profile: nothing was measured
   bool lifted = false, flanged = false;
-  bool ok() const { return !lifted && !flanged; }
+  bool ok() const { return checked && !lifted && !flanged; }
   // One sentence on what is wrong, empty when ok().
   std::string problem() const;
 };

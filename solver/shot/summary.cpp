@@ -35,7 +35,7 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
        {{"centre_radius", shape.face.centre * 1e3}, {"mean_caliper", shape.face.caliper * 1e3},
         {"hull_area", shape.face.area * 1e3}}},
       {"face_check",  // measure/face_check.hpp: whether final_diameter_mm is a footprint's
-       {{"ok", shape.check.ok()}, {"lifted", shape.check.lifted}, {"flanged", shape.check.flanged},
+       {{"ok", shape.check.ok()}, {"checked", shape.check.checked}, {"lifted", shape.check.lifted}, {"flanged", shape.check.flanged},
         {"problem", shape.check.problem()},
         {"lowest_plane_lift_mm", (shape.check.lowest_plane_z - shape.check.lowest_particle_z) * 1e3},
         {"widest_plane_diameter_mm", shape.check.widest_diameter * 1e3},

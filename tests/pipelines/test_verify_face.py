@@ -26,8 +26,11 @@ if name == %r:
 summary = {'scene': s, 'final_length_mm': 21.5, 'final_diameter_mm': 14.4, 'stop_time_s': 7e-5, 'energy_error': -0.005,
            'end_reason': 'rod at rest', 'wall_time_s': 1,
            'final_face_diameter_estimators_mm': {'centre_radius': 14.4, 'mean_caliper': 14.2, 'hull_area': 14.1}}
-if name == 'bulk':  # sph-taylor's verdict (the unchanged bar's summary is one from before the check)
-    summary['face_check'] = {'ok': False, 'lifted': False, 'flanged': True, 'problem': 'a flange'}
+# sph-taylor's verdict (the unchanged bar's summary is one from before the check)
+verdict = {'bulk': (False, True), 'fine': (False, False), 'both': (True, True)}
+if name in verdict:
+    lifted, flanged = verdict[name]
+    summary['face_check'] = {'ok': not (lifted or flanged), 'lifted': lifted, 'flanged': flanged, 'problem': '...'}
 json.dump(summary, open(os.path.join(out, 'summary.json'), 'w'))
 with open(os.path.join(out, 'profile.csv'), 'w') as f:
     f.write('# final profile D(z); SI units\\nz_m,particles,diameter_centre_radius_m,diameter_mean_caliper_m,diameter_hull_area_m\\n'
@@ -43,7 +46,8 @@ def face(d, broken, stopper="stops"):
     out = os.path.join(d, "out")
     r = subprocess.run([sys.executable, FACE, "--template", TEMPLATE, "--sph-taylor", fake, "--out", out,
                         "--spacings", "8e-4", "--jobs", "1", "--variant", "bulk:artificial_viscosity.bulk_linear=0.06",
-                        "--variant", "stops:velocity_gradient=\"consistent\""], capture_output=True, text=True)
+                        "--variant", "stops:velocity_gradient=\"consistent\"", "--variant", "fine:artificial_viscosity.alpha=0.9",
+                        "--variant", "both:artificial_viscosity.alpha=0"], capture_output=True, text=True)
     p = os.path.join(out, "face.md")
     return r, open(p).read() if os.path.exists(p) else ""
 
@@ -55,6 +59,9 @@ with tempfile.TemporaryDirectory() as d:
     check("the profile's lowest plane and largest diameter (caliper), in mm, and sph-taylor's face check",
           "| 0.10 | 22.00 | flange | -0.005 | rod at rest |" in md)
     check("a summary without the face check says so", "| 0.10 | 22.00 | - | -0.005 | rod at rest |" in md)
+    rows = {l.split("|")[1].strip(): l for l in md.splitlines() if l.startswith("| ")}
+    check("a face that is a footprint reads ok, one lifted with a flange both",
+          "| 22.00 | ok |" in rows.get("fine", "") and "| 22.00 | lifted+flange |" in rows.get("both", ""))
     check("the stopped one is named with its step and detail",
           "`stops` at h = 0.8 mm stopped at step 77: density = -1" in md and "| stops |" not in md)
 with tempfile.TemporaryDirectory() as d:

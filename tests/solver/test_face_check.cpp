@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "measure/shot_shape.hpp"
 #include "sph/particles.hpp"
@@ -40,7 +41,7 @@ TEST(FaceCheck, AMushroomOnTheAnvilOrInFlightPasses) {
   EXPECT_TRUE(on.check.ok()) << on.check.problem();
   EXPECT_TRUE(on.check.problem().empty());
   EXPECT_NEAR(on.check.widest_diameter, on.face.caliper, 0.02 * on.face.caliper);
-  for (std::size_t i = 0; i < p.n; ++i) p.x[2][i] += 2e-3;  // rebounded, flat, 2 mm off the anvil
+  for (std::size_t i = 0; i < p.n; ++i) p.x[2][i] += 2e-3;  // rebounded, level, 2 mm off the anvil
   const m::ShotShape flight = m::measure_shape(p, kL0, kD0, kH);
   EXPECT_TRUE(flight.check.ok()) << flight.check.problem();
   EXPECT_NEAR(flight.check.lowest_plane_z - flight.check.lowest_particle_z, 0, 1e-12);
@@ -57,23 +58,58 @@ m::ShotShape curled(double dz) {
 }
 }  // namespace
 
+// The limits themselves (kLiftLimit = h/8, kFlangeLimit = 1.05) are what these pin: each case sits on one
+// side of one limit, measured.
 TEST(FaceCheck, ARimLiftedOffTheAnvilIsReportedAndARoughFaceIsNot) {
-  const m::ShotShape rough = curled(0.05 * kH);
+  const m::ShotShape rough = curled(0.1 * kH);
+  const double rough_lift = (rough.check.lowest_plane_z - rough.check.lowest_particle_z) / kH;
   EXPECT_TRUE(rough.check.ok()) << rough.check.problem();
-  const m::ShotShape s = curled(0.6 * kH);
-  EXPECT_TRUE(s.check.lifted);
+  EXPECT_GT(rough_lift, 0.06);  // lifted, but less than h/8
+  const m::ShotShape s = curled(0.2 * kH);
+  const double lift = (s.check.lowest_plane_z - s.check.lowest_particle_z) / kH;
+  EXPECT_LT(lift, 0.25);  // more than h/8, less than the h/4 a looser limit would have
+  EXPECT_TRUE(s.check.lifted) << lift;
+  std::printf("[ measured ] lowest plane lift %.3f h (passes) and %.3f h (reported)\n", rough_lift, lift);
+  EXPECT_FALSE(s.check.flanged);
   EXPECT_FALSE(s.check.ok());
   EXPECT_NE(s.check.problem().find("lifted off"), std::string::npos) << s.check.problem();
 }
 
-TEST(FaceCheck, APlaneWiderThanTheFaceIsReported) {
+namespace {
+// The planes between 1.2 h and 2.2 h (a flange above the face) widened by the factor f.
+m::ShotShape flange(double f) {
   Particles p = rod();
   mushroom(p);
   for (std::size_t i = 0; i < p.n; ++i)
-    if (p.x[2][i] > 1.2 * kH && p.x[2][i] < 2.2 * kH) p.x[0][i] *= 1.3, p.x[1][i] *= 1.3;  // a flange above the face
-  const m::ShotShape s = m::measure_shape(p, kL0, kD0, kH);
-  EXPECT_TRUE(s.check.flanged);
+    if (p.x[2][i] > 1.2 * kH && p.x[2][i] < 2.2 * kH) p.x[0][i] *= f, p.x[1][i] *= f;
+  return m::measure_shape(p, kL0, kD0, kH);
+}
+}  // namespace
+
+TEST(FaceCheck, APlaneWiderThanTheFaceIsReported) {
+  const m::ShotShape narrow = flange(1.09);
+  EXPECT_TRUE(narrow.check.ok()) << narrow.check.problem();
+  EXPECT_GT(narrow.check.widest_diameter / narrow.check.face_caliper, 1.01);  // wider, but by less than 5 %
+  const m::ShotShape s = flange(1.15);
+  const double ratio = s.check.widest_diameter / s.check.face_caliper;
+  EXPECT_LT(ratio, 1.1) << "a looser limit would pass it";
+  EXPECT_TRUE(s.check.flanged) << ratio;
+  std::printf("[ measured ] widest plane / face %.3f (passes) and %.3f (reported)\n", narrow.check.widest_diameter / narrow.check.face_caliper, ratio);
   EXPECT_FALSE(s.check.lifted);
   EXPECT_GT(s.check.widest_z, kH);
   EXPECT_NE(s.check.problem().find("flange"), std::string::npos) << s.check.problem();
+}
+
+TEST(FaceCheck, NothingMeasuredIsNotOkAndAOneParticleFaceIsNoFlange) {
+  const m::FaceCheck none = m::check_face({}, {}, m::Diameters{}, kH);
+  EXPECT_FALSE(none.checked);
+  EXPECT_FALSE(none.ok());
+  EXPECT_NE(none.problem().find("not checked"), std::string::npos);
+  // one particle left on the anvil below a rebounded rod: a lift, and no width to compare
+  Particles p = rod();
+  for (std::size_t i = 1; i < p.n; ++i) p.x[2][i] += 2e-3;
+  const m::ShotShape s = m::measure_shape(p, kL0, kD0, kH);
+  EXPECT_TRUE(s.check.lifted);
+  EXPECT_FALSE(s.check.flanged);
+  EXPECT_EQ(s.check.problem().find("inf"), std::string::npos) << s.check.problem();
 }

@@ -383,8 +383,9 @@ TEST(SphTaylorCli, TwoRanksWriteTheSameShotAsOne) {
   EXPECT_EQ(s2["ranks"], 2);
   EXPECT_EQ(s1["final_length_mm"], s2["final_length_mm"]);
   EXPECT_EQ(s1["final_diameter_mm"], s2["final_diameter_mm"]);
-  EXPECT_EQ(s1["face_check"], s2["face_check"]);
-  EXPECT_EQ(s1["face_check"]["ok"], true) << s1["face_check"].dump();  // a face flat on the anvil
+  ASSERT_TRUE(s1.contains("face_check") && s2.contains("face_check"));
+  EXPECT_EQ(s1.at("face_check"), s2.at("face_check"));
+  EXPECT_EQ(s1.at("face_check").at("ok"), true) << s1.at("face_check").dump();  // a face flat on the anvil
   EXPECT_EQ(one.output.find("is not the footprint"), std::string::npos) << one.output;
   EXPECT_EQ(s1["steps"], s2["steps"]);
   // the first half on 2 ranks, resumed on 3 for the second half: the one-process end state

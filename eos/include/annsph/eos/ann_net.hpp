@@ -88,7 +88,7 @@ class AnnNet {
   std::vector<std::vector<double>> packed_rows_;  // row-major copies for the batched kernel
   // The scalar kernel's copy of each layer on a cache-line boundary: its biases, padded to a
   // multiple of 8, then its weights column-major, so a layer of 8, 16 or 32 neurons loads whole
-  // lines (bias_stride(j) doubles before the weights).
+  // lines (bias_stride(nout) doubles before the weights, ann_net.cpp).
   std::vector<std::vector<double, AlignedAllocator<double, kCacheLine>>> packed_cols_;
   int max_width_ = 0;
   HiddenActivation hidden_ = HiddenActivation::kLeakyRelu;
