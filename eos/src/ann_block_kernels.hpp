@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstddef>
 #include <experimental/simd>
-#include <vector>
 
 #include "annsph/common/aligned_allocator.hpp"
 #include "annsph/eos/ann_net.hpp"
@@ -24,10 +23,9 @@ namespace annsph::eos::detail {
 #endif
 
 constexpr int kBlock = 64;  // batched path: states per block (buffers stay in L1)
-// The blocks' storage: rows of kBlock doubles start on cache lines, so the layer kernel's
-// full-width loads never straddle two (on a 16-byte-aligned buffer they all do, and the batch
-// runs at two thirds of the speed).
-using BlockBuffer = std::vector<double, AlignedAllocator<double, kCacheLine>>;
+// The blocks' storage is AlignedDoubles: rows of kBlock doubles start on cache lines, so the
+// layer kernel's full-width loads never straddle two (on a 16-byte-aligned buffer they all do,
+// and the batch runs at two thirds of the speed).
 constexpr double kLn2 = 0.69314718055994530942;
 
 // out[k][c] = (c < nbias ? b[k] : 0) + sum_m w[k][m] in[m][c], for cols columns, with

@@ -166,7 +166,7 @@ void AnnNet::rebuild_packed() {
       for (int m = 0; m < w.cols(); ++m) rm[static_cast<size_t>(k) * w.cols() + m] = w(k, m);
     packed_rows_.push_back(std::move(rm));
     const size_t pad = bias_stride(static_cast<int>(w.rows()));
-    std::vector<double, AlignedAllocator<double, kCacheLine>> cm(pad + static_cast<size_t>(w.size()), 0.0);
+    AlignedDoubles cm(pad + static_cast<size_t>(w.size()), 0.0);
     std::copy_n(biases_[j].data(), w.rows(), cm.data());
     std::copy_n(w.data(), w.size(), cm.data() + pad);  // Eigen's storage is column-major
     packed_cols_.push_back(std::move(cm));
@@ -239,7 +239,7 @@ ANNSPH_MULTIVERSION void AnnNet::evaluate_batch(int n, const double* const* x, d
   const int nt = jac ? n1 : 0;
   const int ld = kBlock * (1 + nt);
   const int nlayers = static_cast<int>(weights_.size());
-  BlockBuffer buf(static_cast<size_t>(2) * W * ld);
+  AlignedDoubles buf(static_cast<size_t>(2) * W * ld);
   double* cur = buf.data();
   double* nxt = cur + static_cast<size_t>(W) * ld;
 

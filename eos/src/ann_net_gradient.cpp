@@ -22,12 +22,12 @@ ANNSPH_MULTIVERSION void AnnNet::parameter_jacobian(int n, const double* const* 
   const long P = parameter_count();
   std::vector<long> off(nlayers);
   for (int j = 0, o = 0; j < nlayers; ++j) off[j] = o, o += sizes_[j + 1] * (sizes_[j] + 1);
-  BlockBuffer store(static_cast<size_t>(nlayers + 1) * W * ld, 0.0);
+  AlignedDoubles store(static_cast<size_t>(nlayers + 1) * W * ld, 0.0);
   auto layer = [&](int j) { return store.data() + static_cast<size_t>(j) * W * ld; };
-  BlockBuffer bar(static_cast<size_t>(W) * ld), abar(static_cast<size_t>(W) * ld);
+  AlignedDoubles bar(static_cast<size_t>(W) * ld), abar(static_cast<size_t>(W) * ld);
   const bool smooth = hidden_ == HiddenActivation::kLeakySoftplus;
   // sigma(z) of every hidden neuron of layer j (index j, as layer(j)), smooth activation only
-  BlockBuffer sig_store(smooth ? static_cast<size_t>(nlayers + 1) * W * kBlock : 0);
+  AlignedDoubles sig_store(smooth ? static_cast<size_t>(nlayers + 1) * W * kBlock : 0);
   auto sig = [&](int j) { return sig_store.data() + static_cast<size_t>(j) * W * kBlock; };
 
   for (int start = 0; start < n; start += kBlock) {

@@ -14,6 +14,8 @@
 #include <experimental/simd>
 #include <vector>
 
+#include "annsph/common/aligned_allocator.hpp"
+
 namespace annsph::simd {
 
 namespace stdx = std::experimental;
@@ -56,13 +58,11 @@ inline Vec<W> load(const double* p) {
 }
 // Lanes [i, i + count) of a field, count <= kLanes; missing lanes repeat the last particle, so
 // they compute something finite that store() then drops.
-template <class Alloc>
-inline RealV load(const std::vector<double, Alloc>& f, std::size_t i, int count) {
+inline RealV load(const AlignedDoubles& f, std::size_t i, int count) {
   if (count == kLanes) return load<kLanes>(f.data() + i);
   return RealV([&](auto l) { return f[i + std::min<int>(l, count - 1)]; });
 }
-template <class Alloc>
-inline void store(std::vector<double, Alloc>& f, std::size_t i, int count, const RealV& v) {
+inline void store(AlignedDoubles& f, std::size_t i, int count, const RealV& v) {
   if (count == kLanes) return v.copy_to(f.data() + i, stdx::element_aligned);
   for (int l = 0; l < count; ++l) f[i + l] = v[l];
 }

@@ -14,15 +14,14 @@ namespace {
 constexpr double kD0 = 8e-3, kL0 = 12e-3;
 
 struct Rod {
-  std::vector<double> x, y, z;
+  annsph::sph::Field x, y, z;
   double h;
 };
 
 Rod lattice_rod(double h) {
   annsph::sph::Particles p;
   annsph::sph::place_rod(p, kL0, kD0, h);
-  const auto vec = [](const annsph::sph::Field& f) { return std::vector<double>(f.begin(), f.end()); };
-  return {vec(p.x[0]), vec(p.x[1]), vec(p.x[2]), h};
+  return {p.x[0], p.x[1], p.x[2], h};
 }
 
 // A mushroomed rod: a point at radius r and height z moves to radius r s(z) (1 + b (r/R)^2) with

@@ -28,9 +28,6 @@ struct AlignedAllocator {
 
 inline constexpr std::size_t kCacheLine = 64;
 
-}  // namespace annsph
-
-namespace annsph {
 // The solver's per-particle fields and the buffers the vector kernels load from.
 using AlignedDoubles = std::vector<double, AlignedAllocator<double, kCacheLine>>;
 }  // namespace annsph

@@ -89,7 +89,7 @@ class AnnNet {
   // The scalar kernel's copy of each layer on a cache-line boundary: its biases, padded to a
   // multiple of 8, then its weights column-major, so a layer of 8, 16 or 32 neurons loads whole
   // lines (bias_stride(nout) doubles before the weights, ann_net.cpp).
-  std::vector<std::vector<double, AlignedAllocator<double, kCacheLine>>> packed_cols_;
+  std::vector<AlignedDoubles> packed_cols_;
   int max_width_ = 0;
   HiddenActivation hidden_ = HiddenActivation::kLeakyRelu;
 };
