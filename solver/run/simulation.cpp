@@ -32,6 +32,7 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   std::fill(p_.E.begin(), p_.E.end(), init.E);
   std::fill(p_.v[2].begin(), p_.v[2].end(), -scene_.impact_velocity);
   p_.av_alpha = scene_.av_alpha, p_.av_beta = scene_.av_beta;
+  p_.mirror_anvil = scene_.anvil_mirror;
   if (scene_.bulk_viscosity.on()) p_.q.assign(p_.n, 0.0);  // the rod starts in rigid motion: no compression
   anvil_.z_wall = scene_.anvil_standoff * scene_.spacing;  // default h/4: half a plane spacing above the anvil face
   anvil_.stick = scene_.anvil_stick;

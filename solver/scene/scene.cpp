@@ -64,7 +64,7 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
     s.bulk_viscosity.quadratic = av->in_range("bulk_quadratic", 0.0, 4.0, s.bulk_viscosity.quadratic);
   }
   if (auto an = r.optional_child("anvil")) {
-    an->reject_unknown({"standoff_h", "friction", "separation"});
+    an->reject_unknown({"standoff_h", "friction", "separation", "boundary"});
     // at most where the lowest lattice plane starts (h/4), so the rod starts on or above the plane
     s.anvil_standoff = an->in_range("standoff_h", 0.0, 0.25, s.anvil_standoff);
     s.anvil_stick = an->one_of("friction", {"none", "stick"}, "none") == "stick";
@@ -76,6 +76,13 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
                                  " (\"none\" needs the leapfrog integrator)");
     if (s.anvil_hold && s.final_state == FinalState::unloaded)
       an->fail("separation", "\"free\" with time/final_state unloaded (a rod held on the anvil never leaves it)");
+    // the image is the rod's reflection, which holds the face as the rod holds itself: a bilateral wall, so the
+    // face must not be free to leave it (model.md §6.7)
+    s.anvil_mirror = an->one_of("boundary", {"kinematic", "mirror"}, "kinematic") == "mirror";
+    if (s.anvil_mirror && !s.anvil_hold)
+      an->fail("boundary", "\"kinematic\" unless anvil/separation is \"none\" (the mirror holds the face on the plane)");
+    if (s.anvil_mirror && s.anvil_stick)
+      an->fail("boundary", "\"kinematic\" with anvil/friction stick (the mirror is a frictionless plane)");
   }
   if (auto o = r.optional_child("output")) {
     o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "snapshot_formats",

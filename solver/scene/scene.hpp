@@ -40,6 +40,7 @@ struct Scene {
   double anvil_standoff = 0.25;             // /anvil/standoff_h: particle centres kept this x h above the face
   bool anvil_stick = false;                 // /anvil/friction "stick": contact removes tangential velocity
   bool anvil_hold = false;                  // /anvil/separation "none": a particle on the anvil plane cannot leave it
+  bool anvil_mirror = false;                // /anvil/boundary "mirror": the sums see the rod's image in the anvil face
   std::uint64_t orientation_seed = 1;
   long max_steps = 100000000;
   // stop when the energy budget (run/simulation.hpp) is off by more than this x initial KE: an

@@ -24,6 +24,7 @@ struct Particles {
   double h = 0;        // m, smoothing length = lattice period (model.md §6.1)
   double kernel_scale = 1;  // f is multiplied by this (sph/kernel_normalisation.hpp)
   double av_alpha = 1, av_beta = 2;  // Monaghan's artificial viscosity coefficients (model.md eq. (34))
+  bool mirror_anvil = false;  // the sums add the particles' images in the anvil plane z = 0 (model.md §6.7)
   Vec3Field x, v;      // m, m/s
   Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, model.md §1)
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "kernel.hpp"
@@ -79,7 +81,7 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // particle's windows, so the result does not depend on the thread or rank count. Moment adds the
 // sums of G that a gradient correction needs (6 accumulators the default does without); the mass
 // multiplies the sums of (32) and (37) once, after the loop.
-template <bool Force, bool Kin, bool Moment, bool CustomAV, int NT>
+template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
@@ -156,6 +158,55 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
         if constexpr (Moment) G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
       }
     }
+    // The mirror anvil (model.md §6.7): the images in the plane z = 0 of i's neighbours, and i's own, within 2h of
+    // i. An image is never nearer than its particle (every centre is above the plane), so i's list holds every
+    // image in reach. An image has -z, -v_z and R T R (R = diag(1, 1, -1): T's xz, yz, zx, zy change sign); the
+    // sums are the window's above with those, written out apart so that the scenes without a mirror keep their
+    // arithmetic bit for bit (SphSums.MirrorAnvilEqualsTheRodAndItsReflection holds the two copies together).
+    if constexpr (Mirror) {
+      const auto image_window = [&](const std::uint32_t j, const M listed) {
+        const auto load = [j](const double* f) { return simd::load<W>(f + j); };
+        const auto load_T = [&](int k) {
+          const V t = load(TT[slot<NT>(k)]);
+          return k == 2 || k == 5 || k == 6 || k == 7 ? V(-t) : t;
+        };
+        const V dx = xi - load(X), dy = yi - load(Y), dz = zi + load(Z);
+        const V r2 = simd::select(!listed, V(4 * rmax2), dx * dx + dy * dy + dz * dz);
+        const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi + load(VZ);
+        const V vx = dvx * dx + dvy * dy + dvz * dz;
+        const V rj = load(RHO), inv_rj = load(IR);
+        const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
+        const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 / q, 3 * q - 4));
+        const V f = fs * shape;
+        const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
+        const V Theta = theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
+        const V inv = inv_ri * inv_rj;
+        const V mf = m * f;
+        if constexpr (Force) {
+          V t[9];
+          for (int k = 0; k < 9; ++k) t[k] = (Ti[k] + load_T(k)) * inv - (k % 4 == 0 ? Theta : V(0));
+          ax += mf * (t[0] * dx + t[1] * dy + t[2] * dz);
+          ay += mf * (t[3] * dx + t[4] * dy + t[5] * dz);
+          az += mf * (t[6] * dx + t[7] * dy + t[8] * dz);
+        }
+        if constexpr (Kin) {
+          drho += vx * f;
+          dE += 0.5 * mf * (Pi + load(PP)) * inv * vx;
+          dEv += 0.5 * mf * Theta * vx;
+          const V wj = inv_rj * f;
+          const V wx = wj * dx, wy = wj * dy, wz = wj * dz;
+          L0 -= wx * dvx, L1 -= wx * dvy, L2 -= wx * dvz;
+          L3 -= wy * dvx, L4 -= wy * dvy, L5 -= wy * dvz;
+          L6 -= wz * dvx, L7 -= wz * dvy, L8 -= wz * dvz;
+          if constexpr (Moment) G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
+        }
+      };
+      if (zi < 2 * h) {
+        for (const std::uint32_t* w = ws.begin; w != ws.end; ++w)
+          image_window(NeighbourList::window_first(*w), lane_on[NeighbourList::window_mask(*w)] != 0);
+        image_window(static_cast<std::uint32_t>(i), lane_on[1] != 0);
+      }
+    }
     if constexpr (Force) {
       out.dv[0][i] = simd::sum(ax), out.dv[1][i] = simd::sum(ay), out.dv[2][i] = simd::sum(az);
     }
@@ -188,20 +239,36 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   }
 }
 
+// f(std::true_type) if b, else f(std::false_type): a run-time choice made a template argument
+template <class F>
+void with_flag(bool b, F&& f) {
+  if (b) f(std::true_type{});
+  else f(std::false_type{});
+}
 
-// The pass with or without the moment sums G, as the correction requires, and with the viscosity coefficients
-// of the scene or (34) as printed.
+// The pass with or without the moment sums G (kinematic passes with a correction), with the viscosity coefficients
+// of the scene or (34) as printed, and with or without the mirror anvil's images (the split passes of the leapfrog
+// step only: the scene refuses the mirror without the hold, which needs leapfrog).
 template <bool Force, bool Kin, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
-  const bool custom_av = !(p.av_alpha == 1 && p.av_beta == 2);
-  if (Kin && correction != Correction::none) {
-    if (custom_av) pair_pass<Force, Kin, true, true>(p, nl, correction, pd, out);
-    else pair_pass<Force, Kin, true, false>(p, nl, correction, pd, out);
-  } else {
-    if (custom_av) pair_pass<Force, Kin, false, true>(p, nl, correction, pd, out);
-    else pair_pass<Force, Kin, false, false>(p, nl, correction, pd, out);
-  }
+  constexpr bool split = !(Force && Kin);
+  if (!split && p.mirror_anvil) throw std::logic_error("compute_rates: the mirror anvil needs the split passes");
+  const auto with_moment = [&](auto body) {
+    if constexpr (Kin) with_flag(correction != Correction::none, body);
+    else body(std::false_type{});
+  };
+  with_moment([&](auto moment) {
+    with_flag(!(p.av_alpha == 1 && p.av_beta == 2), [&](auto custom) {
+      if constexpr (split) {
+        with_flag(p.mirror_anvil, [&](auto mirror) {
+          pair_pass<Force, Kin, moment(), custom(), mirror()>(p, nl, correction, pd, out);
+        });
+      } else {
+        pair_pass<Force, Kin, moment(), custom(), false>(p, nl, correction, pd, out);
+      }
+    });
+  });
 }
 
 // The forces (and, with Kin, the kinematic sums in the same pass), on the record the correction needs.

@@ -17,7 +17,9 @@
 //
 // Two ways to call them: all in one pass (compute_rates, explicit and symplectic Euler), or split
 // into the force pass and the kinematic pass the central-difference (leapfrog) step needs. The
-// force pass uses A from the last kinematic pass (out.A).
+// force pass uses A from the last kinematic pass (out.A). With p.mirror_anvil the split passes also
+// sum over the images of the particles in the anvil plane z = 0 (model.md §6.7); the one-pass form
+// refuses it.
 #include "neighbour_list.hpp"
 #include "particles.hpp"
 

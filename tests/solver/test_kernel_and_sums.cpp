@@ -245,6 +245,68 @@ TEST(SphSums, WindowedPairSumsEqualThePlainSumOverTheList) {
   }
 }
 
+// The mirror anvil (model.md §6.7) is the rod's reflection in the plane z = 0: its sums must equal those of the
+// rod and its reflection as real particles (x_z, v_z, and the stress's xz and yz components change sign), for
+// every correction and for the mid-step geometry of the leapfrog step, on a disordered block with random fields.
+TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
+  const double h = 1e-3;
+  const Particles p0 = disordered_block(h, true, 11);
+  Particles both;  // the reflection first (any order gives the same sums), then the rod
+  both.resize(2 * p0.n);
+  both.mass = p0.mass, both.h = p0.h, both.kernel_scale = p0.kernel_scale;
+  const auto flips = [](int k) { return k == 2 || k == 5 || k == 6 || k == 7; };  // xz, yz, zx, zy
+  for (std::size_t k = 0; k < 2 * p0.n; ++k) {
+    const bool image = k < p0.n;
+    const std::size_t i = image ? k : k - p0.n;
+    for (int d = 0; d < 3; ++d) {
+      const double s = image && d == 2 ? -1 : 1;
+      both.x[d][k] = s * p0.x[d][i], both.v[d][k] = s * p0.v[d][i];
+    }
+    both.rho[k] = p0.rho[i], both.P[k] = p0.P[i], both.c[k] = p0.c[i];
+    for (int q = 0; q < 9; ++q) both.S[q][k] = (image && flips(q) ? -1 : 1) * p0.S[q][i];
+  }
+  Particles mirrored = p0;
+  mirrored.mirror_anvil = true;
+  int near_plane = 0;
+  for (std::size_t i = 0; i < p0.n; ++i) near_plane += p0.x[2][i] < 2 * h;
+  ASSERT_GT(near_plane, 100);
+  for (const Correction corr : {Correction::none, Correction::velocity_gradient, Correction::consistent})
+    for (const double shift : {0.0, 2e-6}) {
+      SCOPED_TRACE("correction " + std::to_string(static_cast<int>(corr)) + ", shift " + std::to_string(shift));
+      NeighbourList nl_m(0.2 * h), nl_b(0.2 * h);
+      nl_m.build(mirrored);
+      nl_b.build(both);
+      Rates rm, rb, r_plain;
+      rm.resize(p0.n, corr != Correction::none);
+      rb.resize(both.n, corr != Correction::none);
+      r_plain.resize(p0.n, corr != Correction::none);
+      // the kinematic pass first: the consistent force reads its A
+      compute_kinematics(mirrored, nl_m, corr, shift, rm);
+      compute_kinematics(both, nl_b, corr, shift, rb);
+      compute_forces(mirrored, nl_m, true, corr, rm);
+      compute_forces(both, nl_b, true, corr, rb);
+      compute_kinematics(p0, nl_m, corr, shift, r_plain);
+      double worst_a = 0, worst_rho = 0, worst_E = 0, worst_L = 0, moved = 0;
+      for (std::size_t i = 0; i < p0.n; ++i) {
+        const std::size_t k = p0.n + i;
+        for (int d = 0; d < 3; ++d) worst_a = std::max(worst_a, std::fabs(rm.dv[d][i] - rb.dv[d][k]));
+        worst_rho = std::max(worst_rho, std::fabs(rm.drho[i] - rb.drho[k]));
+        worst_E = std::max(worst_E, std::fabs(rm.dE[i] - rb.dE[k]));
+        for (int q = 0; q < 9; ++q) worst_L = std::max(worst_L, std::fabs(rm.L[q][i] - rb.L[q][k]));
+        moved = std::max(moved, std::fabs(rm.drho[i] - r_plain.drho[i]));
+        if (p0.x[2][i] > 2.3 * h) {
+          EXPECT_EQ(rm.drho[i], r_plain.drho[i]);  // out of the images' reach: untouched
+        }
+      }
+      // scales as in the test above; and the images do change the particles near the plane
+      EXPECT_LT(worst_a, 1e-12 * 1e8 * 100);
+      EXPECT_LT(worst_rho, 1e-12 * 4e8 * 100);
+      EXPECT_LT(worst_E, 1e-12 * 6e9 * 100);
+      EXPECT_LT(worst_L, 1e-12 * 5e4 * 100);
+      EXPECT_GT(moved, 1e-3 * 4e8);
+    }
+}
+
 TEST(RodGeometry, BccCountMassAndGauge) {
   Particles p;
   place_rod(p, 0.040, 0.008, 4e-4);

@@ -141,6 +141,10 @@ std::vector<Case> documented_keys() {
       {"/anvil/separation", "none", {{"/time/integrator", "symplectic"}}},  // refused: leapfrog only
       {"/anvil/separation", "none", {{"/time/final_state", "unloaded"}, {"/time/stop_kinetic_fraction", 0.999}}},  // refused
       {"/anvil/separation", "glued"},  // refused
+      {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/time/max_steps", 200}, {"/time/end_time_s", 2e-5}}},
+      {"/anvil/boundary", "mirror"},  // refused: the mirror holds the face, so the face must be held
+      {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/anvil/friction", "stick"}}},  // refused
+      {"/anvil/boundary", "rigid"},   // refused
       {"/output/timeseries_every_steps", 5},
       {"/output/snapshot_every_s", 3e-7},
       {"/output/snapshot_fields", json::array({"density", "pressure"})},
@@ -217,8 +221,9 @@ TEST(SceneKeys, ArtificialViscosityIsValidatedAndItsDefaultsAreTheArticles) {
   EXPECT_EQ(d.anvil_standoff, 0.25);
   EXPECT_FALSE(d.anvil_stick);
   EXPECT_FALSE(d.anvil_hold);
+  EXPECT_FALSE(d.anvil_mirror);
   json explicit_defaults = base_scene();
   explicit_defaults["artificial_viscosity"] = {{"alpha", 1}, {"beta", 2}, {"bulk_linear", 0}, {"bulk_quadratic", 0}};
-  explicit_defaults["anvil"] = {{"standoff_h", 0.25}, {"friction", "none"}, {"separation", "free"}};
+  explicit_defaults["anvil"] = {{"standoff_h", 0.25}, {"friction", "none"}, {"separation", "free"}, {"boundary", "kinematic"}};
   EXPECT_EQ(outputs(explicit_defaults, "av_defaults"), outputs(base_scene(), "av_base"));
 }

@@ -149,6 +149,47 @@ TEST(Simulation, NoParticleCrossesTheAnvilAndAFastShotDeforms) {
   EXPECT_GT(sim.gauge().face_diameter(sim.particles()), 0.0061);
 }
 
+// The mirror anvil (model.md §6.7) gives the particles at the face a full kernel, so the one-sided compression
+// that keeps heating the first layer (Noh's wall heating: artificial viscosity in a layer the kernel sees as always
+// compressed) goes. The j2 bar at h = 0.8 mm to 20 us, the face held in both: the face's heating falls by more
+// than a tenth, no particle leaves the plane, and the energy budget's error, first order in the step as the
+// kinematic anvil's, falls with the step.
+TEST(Simulation, MirrorAnvilTakesTheWallHeatingOutOfTheFace) {
+  const auto run = [](bool mirror, double cfl) {
+    const json j = {{"rod", {{"length_m", 0.0324}, {"diameter_m", 0.0064}}},
+                    {"particles", {{"spacing_m", 8e-4}}},
+                    {"impact_velocity_m_s", 227},
+                    {"material", {{"model", "j2"}, {"j2", {{"youngs_modulus_Pa", 117e9}, {"poisson", 0.35},
+                                                         {"yield_Pa", 0.4e9}, {"hardening_Pa", 0.1e9}}}}},
+                    {"eos", {{"type", "linear"}, {"rho0_kg_m3", 8930}, {"K0_Pa", 130e9}, {"cv_J_kgK", 385}}},
+                    {"time", {{"integrator", "leapfrog"}, {"cfl", cfl}, {"end_time_s", 20e-6}}},
+                    {"anvil", {{"separation", "none"}, {"boundary", mirror ? "mirror" : "kinematic"}}},
+                    {"output", {{"progress_every_s", 1e6}, {"checkpoint_every_s", 0}}}};
+    run::Simulation sim(make(j));
+    double hottest = 0, minz = 1e9;
+    while (sim.time() < 20e-6) {
+      EXPECT_FALSE(sim.step().has_value());
+      const auto& p = sim.particles();
+      for (std::size_t i = 0; i < p.n; ++i) minz = std::min(minz, p.x[2][i]);
+      for (std::size_t i = 0; i < p.n; ++i)
+        if (p.x[2][i] < 0.2e-3 + 0.2e-3) hottest = std::max(hottest, p.T[i]);  // the lowest plane (at h/4)
+    }
+    const auto b = sim.energy_budget();
+    const double err = (b.total() - sim.initial_energy()) / sim.initial_kinetic();
+    std::printf("[ measured ] %s anvil, CFL %.1f: hottest face particle %.0f K, lowest centre %.6g m, energy error %.2e\n",
+                mirror ? "mirror" : "kinematic", cfl, hottest, minz, err);
+    EXPECT_NEAR(minz, 0.2e-3, 1e-12);  // held on the plane, none below it
+    return std::pair{hottest, err};
+  };
+  const auto [t_kinematic, e_kinematic] = run(false, 0.3);
+  const auto [t_mirror, e_mirror] = run(true, 0.3);
+  const auto [t_fine, e_fine] = run(true, 0.1);
+  EXPECT_LT(t_mirror - 300, 0.9 * (t_kinematic - 300));
+  EXPECT_LT(std::fabs(e_mirror), 0.03);
+  EXPECT_LT(std::fabs(e_fine), 0.5 * std::fabs(e_mirror));
+  EXPECT_LT(std::fabs(e_kinematic), std::fabs(e_mirror));  // the images' layers cost more (model.md §6.7)
+}
+
 TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
   auto j = small_scene("elastic", 5);
   j["time"]["end_time_s"] = 60e-6;
