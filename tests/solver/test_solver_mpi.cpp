@@ -86,13 +86,17 @@ TEST(Decomposition, ExactSumsOverRanksEqualOneAccumulator) {
 }
 
 TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
-  const std::vector<std::array<std::string, 3>> cases = {
-      {"dislocation", "leapfrog", "article"}, {"dislocation", "symplectic", "article"}, {"j2", "euler", "article"},
-      {"elastic", "leapfrog", "consistent"},  {"dislocation", "leapfrog", "corrected"}};
-  for (const auto& [material, integrator, gradient] : cases) {
-    SCOPED_TRACE(material + " " + integrator + " " + gradient);
+  // with the mirror anvil, the images of halo neighbours too (on 3-4 ranks a particle within 2h of the anvil has
+  // neighbours on the next slab)
+  const std::vector<std::array<std::string, 4>> cases = {
+      {"dislocation", "leapfrog", "article", "kinematic"}, {"dislocation", "symplectic", "article", "kinematic"},
+      {"j2", "euler", "article", "kinematic"},             {"elastic", "leapfrog", "consistent", "kinematic"},
+      {"dislocation", "leapfrog", "corrected", "kinematic"}, {"j2", "leapfrog", "article", "mirror"}};
+  for (const auto& [material, integrator, gradient, anvil] : cases) {
+    SCOPED_TRACE(material + " " + integrator + " " + gradient + " " + anvil);
     auto j = small_scene(material, 150, integrator);
     j["velocity_gradient"] = gradient;
+    if (anvil == "mirror") j["anvil"] = {{"separation", "none"}, {"boundary", "mirror"}};
     run::Simulation one(make(j)), dist(make(j), world());
     for (int s = 0; s < 120; ++s) {
       const bool f1 = one.step().has_value(), f2 = dist.step().has_value();
