@@ -83,6 +83,10 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
       an->fail("boundary", "\"kinematic\" unless anvil/separation is \"none\" (the mirror holds the face on the plane)");
     if (s.anvil_mirror && s.anvil_stick)
       an->fail("boundary", "\"kinematic\" with anvil/friction stick (the mirror is a frictionless plane)");
+    // the image plane is the anvil face, z = 0: a quarter spacing below the centres' plane keeps the images of the
+    // face layer a plane spacing (h/2) away; nearer, the face layer would meet (at 0: coincide with) its own images
+    if (s.anvil_mirror && s.anvil_standoff != 0.25)
+      an->fail("boundary", "\"kinematic\" with anvil/standoff_h other than 0.25 (the mirror's plane is h/4 below the centres)");
   }
   if (auto o = r.optional_child("output")) {
     o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "snapshot_formats",

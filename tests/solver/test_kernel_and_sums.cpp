@@ -273,6 +273,11 @@ TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
   for (const Correction corr : {Correction::none, Correction::velocity_gradient, Correction::consistent})
     for (const double shift : {0.0, 2e-6}) {
       SCOPED_TRACE("correction " + std::to_string(static_cast<int>(corr)) + ", shift " + std::to_string(shift));
+      // the scene's viscosity coefficients (their own instance of the sums) once, (34) as printed otherwise
+      const bool custom = corr == Correction::velocity_gradient;
+      for (Particles* q : {&mirrored, &both}) q->av_alpha = custom ? 0.5 : 1, q->av_beta = custom ? 1.5 : 2;
+      Particles plain = p0;
+      plain.av_alpha = mirrored.av_alpha, plain.av_beta = mirrored.av_beta;
       NeighbourList nl_m(0.2 * h), nl_b(0.2 * h);
       nl_m.build(mirrored);
       nl_b.build(both);
@@ -285,7 +290,8 @@ TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
       compute_kinematics(both, nl_b, corr, shift, rb);
       compute_forces(mirrored, nl_m, true, corr, rm);
       compute_forces(both, nl_b, true, corr, rb);
-      compute_kinematics(p0, nl_m, corr, shift, r_plain);
+      compute_kinematics(plain, nl_m, corr, shift, r_plain);
+      compute_forces(plain, nl_m, true, corr, r_plain);
       double worst_a = 0, worst_rho = 0, worst_E = 0, worst_L = 0, moved = 0;
       for (std::size_t i = 0; i < p0.n; ++i) {
         const std::size_t k = p0.n + i;
@@ -294,8 +300,13 @@ TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
         worst_E = std::max(worst_E, std::fabs(rm.dE[i] - rb.dE[k]));
         for (int q = 0; q < 9; ++q) worst_L = std::max(worst_L, std::fabs(rm.L[q][i] - rb.L[q][k]));
         moved = std::max(moved, std::fabs(rm.drho[i] - r_plain.drho[i]));
-        if (p0.x[2][i] > 2.3 * h) {
-          EXPECT_EQ(rm.drho[i], r_plain.drho[i]);  // out of the images' reach: untouched
+        // out of the images' reach: untouched (to the rounding of another instance); with the consistent correction
+        // a neighbour's A carries the images one support further
+        if (p0.x[2][i] > (corr == Correction::consistent ? 4.5 : 2.3) * h) {
+          EXPECT_NEAR(rm.drho[i], r_plain.drho[i], 1e-12 * 4e8);
+          EXPECT_NEAR(rm.dE[i], r_plain.dE[i], 1e-12 * 6e9);
+          for (int d = 0; d < 3; ++d) EXPECT_NEAR(rm.dv[d][i], r_plain.dv[d][i], 1e-12 * 1e8);
+          for (int q = 0; q < 9; ++q) EXPECT_NEAR(rm.L[q][i], r_plain.L[q][i], 1e-12 * 5e4);
         }
       }
       // scales as in the test above; and the images do change the particles near the plane

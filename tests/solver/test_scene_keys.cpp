@@ -144,6 +144,7 @@ std::vector<Case> documented_keys() {
       {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/time/max_steps", 200}, {"/time/end_time_s", 2e-5}}},
       {"/anvil/boundary", "mirror"},  // refused: the mirror holds the face, so the face must be held
       {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/anvil/friction", "stick"}}},  // refused
+      {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/anvil/standoff_h", 0.1}}},  // refused
       {"/anvil/boundary", "rigid"},   // refused
       {"/output/timeseries_every_steps", 5},
       {"/output/snapshot_every_s", 3e-7},
@@ -226,4 +227,28 @@ TEST(SceneKeys, ArtificialViscosityIsValidatedAndItsDefaultsAreTheArticles) {
   explicit_defaults["artificial_viscosity"] = {{"alpha", 1}, {"beta", 2}, {"bulk_linear", 0}, {"bulk_quadratic", 0}};
   explicit_defaults["anvil"] = {{"standoff_h", 0.25}, {"friction", "none"}, {"separation", "free"}, {"boundary", "kinematic"}};
   EXPECT_EQ(outputs(explicit_defaults, "av_defaults"), outputs(base_scene(), "av_base"));
+}
+
+// The mirror anvil holds the face (model.md §6.7): without the hold, with sticking, or with the centres not a quarter
+// spacing above its plane it is refused, naming /anvil/boundary; with the hold it is accepted.
+TEST(SceneKeys, TheMirrorAnvilIsRefusedWhereItCannotHoldTheFace) {
+  const auto error_of = [](const json& anvil) -> std::string {
+    json j = base_scene();
+    j["time"]["integrator"] = "leapfrog";
+    j["anvil"] = anvil;
+    try {
+      const scene::Scene s = scene::scene_from_json(j, "s.json", ".");
+      EXPECT_TRUE(s.anvil_mirror && s.anvil_hold);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of({{"boundary", "mirror"}, {"separation", "none"}}), "");
+  for (const json& bad : {json{{"boundary", "mirror"}}, json{{"boundary", "mirror"}, {"separation", "free"}},
+                          json{{"boundary", "mirror"}, {"separation", "none"}, {"friction", "stick"}},
+                          json{{"boundary", "mirror"}, {"separation", "none"}, {"standoff_h", 0.2}}}) {
+    const std::string e = error_of(bad);
+    EXPECT_NE(e.find("/anvil/boundary"), std::string::npos) << bad.dump() << ": " << e;
+  }
 }

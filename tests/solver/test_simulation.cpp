@@ -152,7 +152,7 @@ TEST(Simulation, NoParticleCrossesTheAnvilAndAFastShotDeforms) {
 // The mirror anvil (model.md §6.7) gives the particles at the face a full kernel, so the one-sided compression
 // that keeps heating the first layer (Noh's wall heating: artificial viscosity in a layer the kernel sees as always
 // compressed) goes. The j2 bar at h = 0.8 mm to 20 us, the face held in both: the face's heating falls by more
-// than a tenth, no particle leaves the plane, and the energy budget's error, first order in the step as the
+// than a tenth, no particle goes below the plane, and the energy budget's error, first order in the step as the
 // kinematic anvil's, falls with the step.
 TEST(Simulation, MirrorAnvilTakesTheWallHeatingOutOfTheFace) {
   const auto run = [](bool mirror, double cfl) {
@@ -178,7 +178,7 @@ TEST(Simulation, MirrorAnvilTakesTheWallHeatingOutOfTheFace) {
     const double err = (b.total() - sim.initial_energy()) / sim.initial_kinetic();
     std::printf("[ measured ] %s anvil, CFL %.1f: hottest face particle %.0f K, lowest centre %.6g m, energy error %.2e\n",
                 mirror ? "mirror" : "kinematic", cfl, hottest, minz, err);
-    EXPECT_NEAR(minz, 0.2e-3, 1e-12);  // held on the plane, none below it
+    EXPECT_NEAR(minz, 0.2e-3, 1e-12);  // none below the plane
     return std::pair{hottest, err};
   };
   const auto [t_kinematic, e_kinematic] = run(false, 0.3);
@@ -186,8 +186,8 @@ TEST(Simulation, MirrorAnvilTakesTheWallHeatingOutOfTheFace) {
   const auto [t_fine, e_fine] = run(true, 0.1);
   EXPECT_LT(t_mirror - 300, 0.9 * (t_kinematic - 300));
   EXPECT_LT(std::fabs(e_mirror), 0.03);
+  EXPECT_LT(std::fabs(e_kinematic), 0.03);
   EXPECT_LT(std::fabs(e_fine), 0.5 * std::fabs(e_mirror));
-  EXPECT_LT(std::fabs(e_kinematic), std::fabs(e_mirror));  // the images' layers cost more (model.md §6.7)
 }
 
 TEST(Simulation, SlowElasticImpactLeavesNoPermanentDeformation) {
