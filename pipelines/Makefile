@@ -229,8 +229,8 @@ $(RUN)/verify/verify.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.j
 
 # Why the j2 bar's footprint radius does not converge: the bar under variants of the artificial viscosity (pair
 # form halved or doubled, the bulk form (34b) instead, none), the anvil (sticking, held, mirrored) and the velocity
-# gradient, at each spacing, with where the face's outermost particles come from (not part of `all`). A variant that stops on its
-# own diagnostic is reported. The unchanged bar is verify's own run (shared when RUN is the same).
+# gradient, at each spacing, with where the face's outermost particles come from (not part of `all`). A variant
+# that stops on its own diagnostic is reported. The unchanged bar is verify's own run (shared when RUN is the same).
 VERIFY_FACE_SPACINGS ?= 8e-4,5.7e-4,4e-4
 VERIFY_FACE_VARIANTS ?= av_half:artificial_viscosity.alpha=0.5;artificial_viscosity.beta=1 \
   av_double:artificial_viscosity.alpha=2;artificial_viscosity.beta=4 stick:anvil.friction="stick" \

@@ -149,7 +149,7 @@ TEST(Simulation, NoParticleCrossesTheAnvilAndAFastShotDeforms) {
   EXPECT_GT(sim.gauge().face_diameter(sim.particles()), 0.0061);
 }
 
-// The mirror anvil (model.md §6.7) gives the particles at the face a full kernel, so the one-sided compression
+// The mirror anvil (model.md §6.7) gives the particles at the face a nearly full kernel, so the one-sided compression
 // that keeps heating the first layer (Noh's wall heating: artificial viscosity in a layer the kernel sees as always
 // compressed) goes. The j2 bar at h = 0.8 mm to 20 us, the face held in both: the face's heating falls by more
 // than a tenth, no particle goes below the plane, and the energy budget's error, first order in the step as the
@@ -170,9 +170,10 @@ TEST(Simulation, MirrorAnvilTakesTheWallHeatingOutOfTheFace) {
     while (sim.time() < 20e-6) {
       EXPECT_FALSE(sim.step().has_value());
       const auto& p = sim.particles();
-      for (std::size_t i = 0; i < p.n; ++i) minz = std::min(minz, p.x[2][i]);
-      for (std::size_t i = 0; i < p.n; ++i)
-        if (p.x[2][i] < 0.2e-3 + 0.2e-3) hottest = std::max(hottest, p.T[i]);  // the lowest plane (at h/4)
+      for (std::size_t i = 0; i < p.n; ++i) {
+        minz = std::min(minz, p.x[2][i]);
+        if (p.x[2][i] < 0.4e-3) hottest = std::max(hottest, p.T[i]);  // the lowest plane (at h/4 = 0.2 mm) and its band
+      }
     }
     const auto b = sim.energy_budget();
     const double err = (b.total() - sim.initial_energy()) / sim.initial_kinetic();
