@@ -228,16 +228,18 @@ $(RUN)/verify/verify.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.j
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== verify FAILED: see $(@D)/verify.log"; exit 1; }
 
 # Why the j2 bar's footprint radius does not converge: the bar under variants of the artificial viscosity (pair
-# form halved or doubled, the bulk form (34b) instead, none), the anvil (sticking, held, mirrored) and the velocity
-# gradient, at each spacing, with where the face's outermost particles come from (not part of `all`). A variant
-# that stops on its own diagnostic is reported. The unchanged bar is verify's own run (shared when RUN is the same).
+# form halved or doubled, the bulk form (34b) instead, none, on reconstructed velocities (34c)), the anvil
+# (sticking, held, mirrored) and the velocity gradient, at each spacing, with where the face's outermost particles
+# come from (not part of `all`). A variant that stops on its own diagnostic is reported. The unchanged bar is
+# verify's own run (shared when RUN is the same).
 VERIFY_FACE_SPACINGS ?= 8e-4,5.7e-4,4e-4
 VERIFY_FACE_VARIANTS ?= av_half:artificial_viscosity.alpha=0.5;artificial_viscosity.beta=1 \
   av_double:artificial_viscosity.alpha=2;artificial_viscosity.beta=4 stick:anvil.friction="stick" \
   held:anvil.separation="none" mirror:anvil.separation="none";anvil.boundary="mirror" \
   consistent:velocity_gradient="consistent" \
   bulk:artificial_viscosity.alpha=0;artificial_viscosity.beta=0;artificial_viscosity.bulk_linear=0.06;artificial_viscosity.bulk_quadratic=1.5 \
-  inviscid:artificial_viscosity.alpha=0;artificial_viscosity.beta=0
+  inviscid:artificial_viscosity.alpha=0;artificial_viscosity.beta=0 \
+  reconstructed:artificial_viscosity.velocities="reconstructed"
 verify-face: $(RUN)/verify/face.md
 $(RUN)/verify/face.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.json $(ROOT)/pipelines/scripts/verify_face.py
 	@mkdir -p $(@D)

@@ -6,7 +6,7 @@
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   measure/footprint.cpp measure/face_check.cpp measure/shot_shape.cpp
-  sph/particles.cpp sph/bulk_viscosity.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/rod_geometry.cpp
+  sph/particles.cpp sph/bulk_viscosity.cpp sph/viscosity_reconstruction.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/rod_geometry.cpp
   material/material.cpp material/elastic.cpp material/j2.cpp material/j2_config.cpp material/material_config.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_config.cpp material/dislocation/dislocation_material_vtable.cpp
   material/eos/solver_eos.cpp material/eos/eos_config.cpp

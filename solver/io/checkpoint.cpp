@@ -26,6 +26,9 @@ std::vector<Named> fields(sph::Particles& p, material::Material& m, sph::Tensor&
   for (int k = 0; k < 9; ++k) v.push_back({"gradient_correction_" + std::to_string(k), &correction[k], "1"});
   // the viscous pressure the next step's sums add to P (model.md eq. (34b)); only a scene with it has it
   if (!p.q.empty()) v.push_back({"bulk_viscous_pressure", &p.q, "Pa"});
+  // the strain rates the next step's viscosity reconstructs with (model.md eq. (34c)); only a scene with it
+  if (!p.strain_rate[0].empty())
+    for (int k = 0; k < 6; ++k) v.push_back({"viscosity_strain_rate_" + std::to_string(k), &p.strain_rate[k], "1/s"});
   auto st = m.state();
   auto names = m.state_names();
   for (size_t k = 0; k < st.size(); ++k) v.push_back({"material/" + names[k], st[k], "SI"});
@@ -198,6 +201,9 @@ run::RunState read_checkpoint(const std::string& path, const OwnedParticles& sto
   // a run without the bulk viscosity continued with it (--restart-force): q starts at 0, as a fresh run's does
   if (!p.q.empty() && !f.exists("/bulk_viscous_pressure"))
     std::erase_if(named, [&](const Named& n) { return n.f == &p.q; });
+  // likewise for the reconstructed viscosity: D starts at 0 and is the next kinematic pass's after one step
+  if (!p.strain_rate[0].empty() && !f.exists("/viscosity_strain_rate_0"))
+    std::erase_if(named, [&](const Named& n) { return n.name.starts_with("viscosity_strain_rate_"); });
   s.eos_state = f.exists("/eos/T");
   if (s.eos_state)
     for (auto& n : eos_fields(p)) named.push_back({"eos/" + n.name, n.f, n.units});

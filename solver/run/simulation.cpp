@@ -9,6 +9,7 @@
 #include "../material/material_config.hpp"
 #include "../material/tensor3.hpp"
 #include "../sph/bulk_viscosity.hpp"
+#include "../sph/viscosity_reconstruction.hpp"
 #include "../sph/kernel_normalisation.hpp"
 #include "../sph/rates.hpp"
 
@@ -34,6 +35,9 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   p_.av_alpha = scene_.av_alpha, p_.av_beta = scene_.av_beta;
   p_.mirror_anvil = scene_.anvil_mirror;
   if (scene_.bulk_viscosity.on()) p_.q.assign(p_.n, 0.0);  // the rod starts in rigid motion: no compression
+  p_.av_reconstruct = scene_.av_reconstruct;
+  if (p_.av_reconstruct)
+    for (auto& d : p_.strain_rate) d.assign(p_.n, 0.0);  // rigid motion
   anvil_.z_wall = scene_.anvil_standoff * scene_.spacing;  // default h/4: half a plane spacing above the anvil face
   anvil_.stick = scene_.anvil_stick;
   anvil_.hold = scene_.anvil_hold;
@@ -240,6 +244,7 @@ std::optional<Failure> Simulation::step() {
     record_face_rate();
     // from the divergence the step's kinematic pass found, for the next step's sums
     if (!p_.q.empty()) sph::bulk_viscous_pressure(p_, rates_.L, scene_.bulk_viscosity, p_.q);
+    if (p_.av_reconstruct) sph::store_strain_rate(p_, rates_.L, p_.strain_rate);
   }
   material::StepStats& ms = r.material;
   ms.substeps = comm_.sum(ms.substeps);

@@ -15,6 +15,8 @@ std::vector<sph::Field*> Simulation::force_fields() {
   if (scene_.gradient_correction == sph::Correction::consistent)
     for (auto& a : rates_.A) f.push_back(&a);
   if (!p_.q.empty()) f.push_back(&p_.q);
+  if (p_.av_reconstruct)
+    for (auto& d : p_.strain_rate) f.push_back(&d);
   return f;
 }
 
@@ -47,6 +49,7 @@ std::vector<sph::Field*> Simulation::stored_fields() {
     f.push_back(s);
   for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.L, &rates_.A})
     for (auto& c : *t) f.push_back(&c);
+  for (auto& c : p_.strain_rate) f.push_back(&c);
   for (auto* s : material_->state()) f.push_back(s);
   return f;
 }
@@ -100,6 +103,7 @@ std::vector<sph::Field*> Simulation::state_fields() {
   for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.q}) f.push_back(s);
   for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A})
     for (auto& c : *t) f.push_back(&c);
+  for (auto& c : p_.strain_rate) f.push_back(&c);
   for (auto* s : material_->state()) f.push_back(s);
   return f;
 }

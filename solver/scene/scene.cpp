@@ -56,12 +56,13 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
                                ? sph::KernelNormalisation::lattice
                                : sph::KernelNormalisation::none;
   if (auto av = r.optional_child("artificial_viscosity")) {
-    av->reject_unknown({"alpha", "beta", "bulk_linear", "bulk_quadratic"});
+    av->reject_unknown({"alpha", "beta", "bulk_linear", "bulk_quadratic", "velocities"});
     s.av_alpha = av->in_range("alpha", 0.0, 100.0, s.av_alpha);
     s.av_beta = av->in_range("beta", 0.0, 100.0, s.av_beta);
     // the time step (38) does not include q's diffusion (about C_l c h): bounded where CFL 0.3 stays stable
     s.bulk_viscosity.linear = av->in_range("bulk_linear", 0.0, 1.0, s.bulk_viscosity.linear);
     s.bulk_viscosity.quadratic = av->in_range("bulk_quadratic", 0.0, 4.0, s.bulk_viscosity.quadratic);
+    s.av_reconstruct = av->one_of("velocities", {"pair", "reconstructed"}, "pair") == "reconstructed";
   }
   if (auto an = r.optional_child("anvil")) {
     an->reject_unknown({"standoff_h", "friction", "separation", "boundary"});

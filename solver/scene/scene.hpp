@@ -37,6 +37,7 @@ struct Scene {
   sph::KernelNormalisation kernel_normalisation = sph::KernelNormalisation::lattice;  // "none": the article's raw sums
   double av_alpha = 1, av_beta = 2;         // /artificial_viscosity: Monaghan's alpha, beta (model.md eq. (34))
   sph::BulkViscosity bulk_viscosity;        // /artificial_viscosity/bulk_{linear,quadratic} (model.md eq. (34b)); off
+  bool av_reconstruct = false;              // /artificial_viscosity/velocities "reconstructed": (34) on (34c); "pair"
   double anvil_standoff = 0.25;             // /anvil/standoff_h: particle centres kept this x h above the face
   bool anvil_stick = false;                 // /anvil/friction "stick": contact removes tangential velocity
   bool anvil_hold = false;                  // /anvil/separation "none": a particle on the anvil plane cannot leave it

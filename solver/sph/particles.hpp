@@ -25,12 +25,14 @@ struct Particles {
   double kernel_scale = 1;  // f is multiplied by this (sph/kernel_normalisation.hpp)
   double av_alpha = 1, av_beta = 2;  // Monaghan's artificial viscosity coefficients (model.md eq. (34))
   bool mirror_anvil = false;  // the sums add the particles' images in the anvil plane z = 0 (model.md §6.7)
+  bool av_reconstruct = false;  // (34) on reconstructed velocities, (34c) (sph/viscosity_reconstruction.hpp)
   Vec3Field x, v;      // m, m/s
   Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, model.md §1)
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
   Tensor u, w, S;      // total strain, plastic strain, stress deviator (Pa)
   Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (model.md eq. (36))
   Field q;             // Pa, the bulk viscous pressure (34b), added to P in the sums; empty without it
+  std::array<Field, 6> strain_rate;  // 1/s, D of the last kinematic pass (xx xy xz yy yz zz) for (34c); empty without it
   // Domain decomposition (parallel/): this process advances the particles [first, last) (local
   // indices) and mirrors the halo (local indices, ascending), particles other ranks own that its
   // own interact with. A rank stores the consecutive global ids from its lowest halo particle to its
@@ -69,10 +71,26 @@ struct PairFields {
   }
 };
 
+// The strain rates (xx xy xz yy yz zz) the pair sums reconstruct with (34c), packed and padded like
+// PairFields; padding holds 0, which reconstructs nothing.
+struct StrainRatePack {
+  static constexpr std::size_t kPad = 8;
+  std::size_t stride = 0;
+  std::vector<double> data;
+  double* operator[](int k) { return data.data() + k * stride; }
+  const double* operator[](int k) const { return data.data() + k * stride; }
+  void resize(std::size_t n) {
+    if (stride == n + kPad) return;
+    stride = n + kPad;
+    data.assign(6 * stride, 0.0);
+  }
+};
+
 // Rates from the SPH sums (model.md eqs. (32), (33), (36), (37)), and the sums' scratch space.
 struct Rates {
   PairFields<6> pair_data;
   PairFields<9> pair_data_full;  // consistent correction only
+  StrainRatePack strain_pack;     // (34c) only
   Vec3Field dv;   // m/s^2
   Field drho;     // kg/m^3/s
   Field dE;       // J/kg/s (pressure and viscosity part; plastic heating added by the material)

@@ -58,6 +58,38 @@ void pack(const Particles& p, const Tensor* A, bool deviatoric, double shift, Pa
   }
 }
 
+// The strain rates (34c) reconstructs with, of the owned particles and the halo, into the padded pack.
+void pack_strain_rate(const Particles& p, StrainRatePack& sp) {
+  for (const Field& d : p.strain_rate)
+    if (d.size() != p.n) throw std::logic_error("pair sums: the reconstructed viscosity needs p.strain_rate");
+  sp.resize(p.n);
+  const std::size_t own = p.last - p.first, nh = p.halo.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < own + nh; ++k) {
+    const std::size_t i = k < own ? p.first + k : p.halo[k - own];
+    for (int c = 0; c < 6; ++c) sp[c][i] = p.strain_rate[c][i];
+  }
+}
+
+// x . D x, D symmetric (xx xy xz yy yz zz): the slope of the velocity along x, times |x|^2
+template <class V, class S>
+inline V slope(const S& xx, const S& xy, const S& xz, const S& yy, const S& yz, const S& zz, const V& dx,
+               const V& dy, const V& dz) {
+  return xx * dx * dx + yy * dy * dy + zz * dz * dz + 2 * (xy * dx * dy + xz * dx * dz + yz * dy * dz);
+}
+
+// (34c): x_ab . v_ab at the pair's midpoint. The harmonic mean of the two sides' slopes (zero where their signs
+// differ) is removed, and the result is kept between x_ab . v_ab and 0: the reconstruction only takes viscosity away.
+template <class V>
+inline V midpoint_approach(const V& vx, const V& sa, const V& sb) {
+  const V prod = sa * sb;
+  const auto agree = prod > 0;
+  const V mean = simd::select(agree, 2 * prod / simd::select(agree, sa + sb, V(1)), V(0));
+  const V rec = vx - mean;
+  const V kept = simd::select(rec > vx, rec, vx);
+  return simd::select(kept > 0, V(0), kept);
+}
+
 // A = -G^{-1}; false (and A untouched) when G is near singular: a particle with too few
 // neighbours keeps the raw sums.
 bool inverse_moment(const double Gm[9], double A[9]) {
@@ -81,7 +113,7 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // particle's windows, so the result does not depend on the thread or rank count. Moment adds the
 // sums of G that a gradient correction needs (6 accumulators the default does without); the mass
 // multiplies the sums of (32) and (37) once, after the loop.
-template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, int NT>
+template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Rec, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
@@ -98,6 +130,8 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   const double *const RHO = pd[F::rho], *const PP = pd[F::P], *const CC = pd[F::c], *const IR = pd[F::inv_rho];
   const double* TT[NT];
   for (int q = 0; q < NT; ++q) TT[q] = pd[F::T0 + q];
+  const double* SD[6];  // (34c) only
+  for (int k = 0; k < 6; ++k) SD[k] = Rec ? out.strain_pack[k] : nullptr;
   // lane_on[mask]: 1 in the lanes whose bit is set in a window's mask, 0 elsewhere
   V lane_on[1 << W];
   for (int b = 0; b < (1 << W); ++b) lane_on[b] = V([b](auto l) { return (b >> l) & 1 ? 1.0 : 0.0; });
@@ -107,6 +141,9 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     const double ri = RHO[i], Pi = PP[i], ci = CC[i], inv_ri = IR[i];
     double Ti[9];
     for (int q = 0; q < 9; ++q) Ti[q] = TT[slot<NT>(q)][i];
+    double Di[6] = {0, 0, 0, 0, 0, 0};
+    if constexpr (Rec)
+      for (int k = 0; k < 6; ++k) Di[k] = SD[k][i];
     V drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
     V L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
     V G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
@@ -125,8 +162,13 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
       const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 / q, 3 * q - 4));
       const V f = fs * shape;
-      // (34), (35): approaching pairs only
-      const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
+      // (34), (35): approaching pairs only; (34c) at the pair's midpoint
+      V va = vx;
+      if constexpr (Rec)
+        va = midpoint_approach(vx, slope(Di[0], Di[1], Di[2], Di[3], Di[4], Di[5], dx, dy, dz),
+                               slope(load(SD[0]), load(SD[1]), load(SD[2]), load(SD[3]), load(SD[4]), load(SD[5]), dx,
+                                     dy, dz));
+      const V theta = simd::select(va >= 0, V(0), -h * va / (r2 + eps2));
       const V Theta = [&] {
         if constexpr (CustomAV) return theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
         else return theta * (ci + load(CC) + 4 * theta) / (ri + rj);
@@ -178,7 +220,13 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
         const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
         const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 / q, 3 * q - 4));
         const V f = fs * shape;
-        const V theta = simd::select(vx >= 0, V(0), -h * vx / (r2 + eps2));
+        V va = vx;
+        if constexpr (Rec) {  // the image's D is R D R: xz and yz change sign
+          va = midpoint_approach(vx, slope(Di[0], Di[1], Di[2], Di[3], Di[4], Di[5], dx, dy, dz),
+                                 slope(load(SD[0]), load(SD[1]), V(-load(SD[2])), load(SD[3]), V(-load(SD[4])),
+                                       load(SD[5]), dx, dy, dz));
+        }
+        const V theta = simd::select(va >= 0, V(0), -h * va / (r2 + eps2));
         const V Theta = theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
         const V inv = inv_ri * inv_rj;
         const V mf = m * f;
@@ -247,7 +295,7 @@ void with_flag(bool b, F&& f) {
 }
 
 // The pass with or without the moment sums G (kinematic passes with a correction), with the viscosity coefficients
-// of the scene or (34) as printed, and with or without the mirror anvil's images (the split passes of the leapfrog
+// of the scene or (34) as printed, on the pairs' own or reconstructed (34c) velocities, and with or without the mirror anvil's images (the split passes of the leapfrog
 // step only: the scene refuses the mirror without the hold, which needs leapfrog).
 template <bool Force, bool Kin, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
@@ -260,13 +308,15 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   };
   with_moment([&](auto moment) {
     with_flag(!(p.av_alpha == 1 && p.av_beta == 2), [&](auto custom) {
-      if constexpr (split) {
-        with_flag(p.mirror_anvil, [&](auto mirror) {
-          pair_pass<Force, Kin, moment(), custom(), mirror()>(p, nl, correction, pd, out);
-        });
-      } else {
-        pair_pass<Force, Kin, moment(), custom(), false>(p, nl, correction, pd, out);
-      }
+      with_flag(p.av_reconstruct, [&](auto rec) {
+        if constexpr (split) {
+          with_flag(p.mirror_anvil, [&](auto mirror) {
+            pair_pass<Force, Kin, moment(), custom(), mirror(), rec()>(p, nl, correction, pd, out);
+          });
+        } else {
+          pair_pass<Force, Kin, moment(), custom(), false, rec()>(p, nl, correction, pd, out);
+        }
+      });
     });
   });
 }
@@ -274,6 +324,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
 // The forces (and, with Kin, the kinematic sums in the same pass), on the record the correction needs.
 template <bool Kin>
 void force_pass(const Particles& p, const NeighbourList& nl, bool deviatoric, Correction correction, Rates& out) {
+  if (p.av_reconstruct) pack_strain_rate(p, out.strain_pack);
   if (correction == Correction::consistent) {
     pack(p, &out.A, deviatoric, 0.0, out.pair_data_full);
     pair_pass<true, Kin>(p, nl, correction, out.pair_data_full, out);
@@ -296,6 +347,7 @@ void compute_forces(const Particles& p, const NeighbourList& nl, bool deviatoric
 void compute_kinematics(const Particles& p, const NeighbourList& nl, Correction correction, double shift,
                         Rates& out) {
   pack(p, nullptr, false, shift, out.pair_data);
+  if (p.av_reconstruct) pack_strain_rate(p, out.strain_pack);
   pair_pass<false, true>(p, nl, correction, out.pair_data, out);
 }
 

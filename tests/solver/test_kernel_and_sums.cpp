@@ -245,12 +245,32 @@ TEST(SphSums, WindowedPairSumsEqualThePlainSumOverTheList) {
   }
 }
 
+namespace {
+// random strain rates for (34c), D symmetric (xx xy xz yy yz zz), of the size of the random velocities' gradients
+void random_strain_rates(Particles& p, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& d : p.strain_rate) d.assign(p.n, 0.0);
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int k = 0; k < 6; ++k) p.strain_rate[k][i] = 5e4 * u(rng);
+  p.av_reconstruct = true;
+}
+double slope_along(const Particles& p, std::size_t i, const double x[3]) {
+  const auto& D = p.strain_rate;
+  return D[0][i] * x[0] * x[0] + D[3][i] * x[1] * x[1] + D[5][i] * x[2] * x[2] +
+         2 * (D[1][i] * x[0] * x[1] + D[2][i] * x[0] * x[2] + D[4][i] * x[1] * x[2]);
+}
+}  // namespace
+
 // The mirror anvil (model.md §6.7) is the rod's reflection in the plane z = 0: its sums must equal those of the
 // rod and its reflection as real particles (x_z, v_z, and the stress's xz and yz components change sign), for
-// every correction and for the mid-step geometry of the leapfrog step, on a disordered block with random fields.
+// every correction and for the mid-step geometry of the leapfrog step (there with the reconstructed viscosity (34c)),
+// on a disordered block with random fields.
 TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
   const double h = 1e-3;
-  const Particles p0 = disordered_block(h, true, 11);
+  Particles p0 = disordered_block(h, true, 11);
+  random_strain_rates(p0, 13);  // for (34c), which the images reconstruct with R D R
+  p0.av_reconstruct = false;
   Particles both;  // the reflection first (any order gives the same sums), then the rod
   both.resize(2 * p0.n);
   both.mass = p0.mass, both.h = p0.h, both.kernel_scale = p0.kernel_scale;
@@ -264,6 +284,8 @@ TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
     }
     both.rho[k] = p0.rho[i], both.P[k] = p0.P[i], both.c[k] = p0.c[i];
     for (int q = 0; q < 9; ++q) both.S[q][k] = (image && flips(q) ? -1 : 1) * p0.S[q][i];
+    for (auto& d : both.strain_rate) d.resize(both.n);
+    for (int q = 0; q < 6; ++q) both.strain_rate[q][k] = (image && (q == 2 || q == 4) ? -1 : 1) * p0.strain_rate[q][i];
   }
   Particles mirrored = p0;
   mirrored.mirror_anvil = true;
@@ -275,9 +297,12 @@ TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
       SCOPED_TRACE("correction " + std::to_string(static_cast<int>(corr)) + ", shift " + std::to_string(shift));
       // the scene's viscosity coefficients (their own instance of the sums) once, (34) as printed otherwise
       const bool custom = corr == Correction::velocity_gradient;
-      for (Particles* q : {&mirrored, &both}) q->av_alpha = custom ? 0.5 : 1, q->av_beta = custom ? 1.5 : 2;
+      // and the reconstructed viscosity (34c) in the mid-step geometry
+      const bool rec = shift != 0;
+      for (Particles* q : {&mirrored, &both})
+        q->av_alpha = custom ? 0.5 : 1, q->av_beta = custom ? 1.5 : 2, q->av_reconstruct = rec;
       Particles plain = p0;
-      plain.av_alpha = mirrored.av_alpha, plain.av_beta = mirrored.av_beta;
+      plain.av_alpha = mirrored.av_alpha, plain.av_beta = mirrored.av_beta, plain.av_reconstruct = rec;
       NeighbourList nl_m(0.2 * h), nl_b(0.2 * h);
       nl_m.build(mirrored);
       nl_b.build(both);
@@ -316,6 +341,113 @@ TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
       EXPECT_LT(worst_L, 1e-12 * 5e4 * 100);
       EXPECT_GT(moved, 1e-3 * 4e8);
     }
+}
+
+
+// (34c) written out pair by pair: the approach speed at the midpoint, the harmonic mean of the two slopes removed
+// where they agree in sign, kept between x_ab . v_ab and 0; the heating is that viscosity's work on the pair's own
+// velocities. The fused pass and the split passes both.
+TEST(SphSums, ReconstructedViscosityEqualsThePairSumWrittenOut) {
+  const double h = 1e-3;
+  Particles p = disordered_block(h, false, 5);
+  random_strain_rates(p, 9);
+  NeighbourList nl(0.2 * h);
+  nl.build(p);
+  Rates fused, split;
+  fused.resize(p.n);
+  split.resize(p.n);
+  compute_rates(p, nl, true, Correction::none, fused);
+  compute_kinematics(p, nl, Correction::none, 0.0, split);
+  compute_forces(p, nl, true, Correction::none, split);
+  const double m = p.mass;
+  double worst_a = 0, worst_E = 0, reduced = 0, pairs = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double a[3] = {0, 0, 0}, dE = 0;
+    for (const std::uint32_t j : nl.neighbours(i)) {
+      double dx[3], dv[3];
+      for (int d = 0; d < 3; ++d) dx[d] = p.x[d][i] - p.x[d][j], dv[d] = p.v[d][i] - p.v[d][j];
+      const double rr = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+      if (rr >= 2 * h) continue;
+      const double f = kernel_f(rr, h) * p.kernel_scale;
+      const double vx = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+      const double sa = slope_along(p, i, dx), sb = slope_along(p, j, dx);
+      const double mean = sa * sb > 0 ? 2 * sa * sb / (sa + sb) : 0.0;
+      const double va = std::min(0.0, std::max(vx, vx - mean));
+      reduced += va > vx, pairs += vx < 0;
+      const double theta = va < 0 ? -h * va / (rr * rr + 0.01 * h * h) : 0.0;
+      const double Theta = theta * (p.c[i] + p.c[j] + 4 * theta) / (p.rho[i] + p.rho[j]);
+      for (int r_ = 0; r_ < 3; ++r_)
+        for (int c = 0; c < 3; ++c) {
+          const double sig = p.S[3 * r_ + c][i] + p.S[3 * r_ + c][j] - (r_ == c ? p.P[i] + p.P[j] : 0.0);
+          a[r_] += m * f * (sig / (p.rho[i] * p.rho[j]) - (r_ == c ? Theta : 0.0)) * dx[c];
+        }
+      dE += 0.5 * m * f * ((p.P[i] + p.P[j]) / (p.rho[i] * p.rho[j]) + Theta) * vx;
+    }
+    for (const Rates* r : {&fused, &split}) {
+      for (int d = 0; d < 3; ++d) worst_a = std::max(worst_a, std::fabs(r->dv[d][i] - a[d]));
+      worst_E = std::max(worst_E, std::fabs(r->dE[i] - dE));
+    }
+  }
+  EXPECT_LT(worst_a, 1e-12 * 1e8 * 100);
+  EXPECT_LT(worst_E, 1e-12 * 6e9 * 100);
+  EXPECT_GT(reduced, 0.2 * pairs);  // the random slopes take viscosity from many of the approaching pairs
+}
+
+// A linear velocity field with its exact strain rate: (34c) removes the viscosity of every pair, at the surface
+// too (where (34) acts in full), so the forces and heating are those of no viscosity.
+TEST(SphSums, ReconstructedViscosityLeavesALinearFlowUnresisted) {
+  const double h = 1e-3;
+  Particles p = block(h);
+  const double A[3][3] = {{-3e4, 1e4, 0}, {2e4, 1e4, -1e4}, {0, 5e3, 2e4}};  // v_j = A_jk x_k, tr A = 0
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int j = 0; j < 3; ++j) p.v[j][i] = A[j][0] * p.x[0][i] + A[j][1] * p.x[1][i] + A[j][2] * p.x[2][i];
+  for (auto& d : p.strain_rate) d.assign(p.n, 0.0);
+  const int sym[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int k = 0; k < 6; ++k) p.strain_rate[k][i] = 0.5 * (A[sym[k][0]][sym[k][1]] + A[sym[k][1]][sym[k][0]]);
+  NeighbourList nl(0.2 * h);
+  nl.build(p);
+  Particles inviscid = p;
+  inviscid.av_alpha = inviscid.av_beta = 0;
+  Rates plain, rec, none;
+  for (Rates* r : {&plain, &rec, &none}) r->resize(p.n);
+  compute_rates(p, nl, false, Correction::none, plain);
+  compute_rates(inviscid, nl, false, Correction::none, none);
+  p.av_reconstruct = true;
+  compute_rates(p, nl, false, Correction::none, rec);
+  double worst = 0, viscous = 0, heat = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      worst = std::max(worst, std::fabs(rec.dv[d][i] - none.dv[d][i]));
+      viscous = std::max(viscous, std::fabs(plain.dv[d][i] - none.dv[d][i]));
+    }
+    heat = std::max(heat, std::fabs(rec.dE[i] - none.dE[i]));
+  }
+  // (34)'s viscous acceleration here is about rho c h |A| / (rho h) ~ 1e8 m/s^2
+  EXPECT_GT(viscous, 1e7);
+  EXPECT_LT(worst, 1e-9 * viscous);
+  EXPECT_LT(heat, 1e-3);  // J/kg/s, against (34)'s ~1e10
+}
+
+// The reconstruction only takes viscosity away: with no pressure or stress, each particle's energy rate is its
+// viscous heating, which must stay non-negative whatever the strain rates say (random ones here).
+TEST(SphSums, ReconstructedViscousHeatingIsNeverNegative) {
+  const double h = 1e-3;
+  Particles p = disordered_block(h, true, 21);
+  for (std::size_t i = 0; i < p.n; ++i) {
+    p.P[i] = 0;
+    for (int q = 0; q < 9; ++q) p.S[q][i] = 0;
+  }
+  random_strain_rates(p, 23);
+  NeighbourList nl(0.2 * h);
+  nl.build(p);
+  Rates r;
+  r.resize(p.n);
+  compute_rates(p, nl, false, Correction::none, r);
+  double lowest = 0, highest = 0;
+  for (std::size_t i = 0; i < p.n; ++i) lowest = std::min(lowest, r.dE[i]), highest = std::max(highest, r.dE[i]);
+  EXPECT_GE(lowest, 0.0);
+  EXPECT_GT(highest, 1e6);
 }
 
 TEST(RodGeometry, BccCountMassAndGauge) {

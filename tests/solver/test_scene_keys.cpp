@@ -133,6 +133,8 @@ std::vector<Case> documented_keys() {
       {"/artificial_viscosity/bulk_quadratic", 1.5},
       {"/artificial_viscosity/bulk_linear", -0.06},  // refused
       {"/artificial_viscosity/bulk_linear", 2.0},    // refused: beyond what the time step allows for
+      {"/artificial_viscosity/velocities", "reconstructed"},
+      {"/artificial_viscosity/velocities", "midpoint"},  // refused
       {"/anvil/standoff_h", 0.1},
       {"/anvil/standoff_h", 0.3},  // refused: the rod would start below the plane
       {"/anvil/friction", "stick"},

@@ -286,12 +286,10 @@ std::filesystem::path shared_dir(const std::string& name) {
   return dir;
 }
 
-// The bulk viscous pressure (model.md eq. (34b)) is read from the halo by the force pass, carried by a
-// checkpoint and handed over with its particles: split, restarted and re-split, the run is the one-rank run.
-TEST(Decomposition, BulkViscositySplitAndRestartedContinuesTheOneRankRun) {
-  auto j = small_scene("j2", 150, "leapfrog");
-  j["artificial_viscosity"] = {{"alpha", 0}, {"beta", 0}, {"bulk_linear", 0.06}, {"bulk_quadratic", 1.5}};
-  const auto dir = shared_dir("annsph_test_mpi_bulk");
+namespace {
+// Split, restarted from a checkpoint written on all ranks and re-split mid-run: the run must be the one-rank run.
+void expect_split_restarted_run_is_the_one_rank_run(const json& j, const std::string& dir_name) {
+  const auto dir = shared_dir(dir_name);
   run::Simulation one(make(j));
   checkpoint_on_ranks(j, 60, dir / "c.h5");
   run::Simulation b(make(j), world());
@@ -299,7 +297,7 @@ TEST(Decomposition, BulkViscositySplitAndRestartedContinuesTheOneRankRun) {
   for (int s = 0; s < 120; ++s) EXPECT_FALSE(one.step().has_value());
   const std::size_t n = b.particles().total;
   for (int s = 0; s < 60; ++s) {
-    if (s == 20) {  // a lopsided split: q migrates with its particles
+    if (s == 20) {  // a lopsided split: the state migrates with its particles
       std::vector<double> cost(world().size(), 1.0);
       cost[0] = 4.0;
       b.repartition(parallel::balanced_partition(parallel::block_partition(n, world().size()), cost));
@@ -310,6 +308,27 @@ TEST(Decomposition, BulkViscositySplitAndRestartedContinuesTheOneRankRun) {
   EXPECT_GT(b.neighbour_builds(), 1);
   if (world().size() > 1) EXPECT_GT(world().sum(static_cast<long>(b.migrated())), 0);
   EXPECT_EQ(mismatches(b, one), 0);
+}
+}  // namespace
+
+// The bulk viscous pressure (model.md eq. (34b)) is read from the halo by the force pass, carried by a
+// checkpoint and handed over with its particles.
+TEST(Decomposition, BulkViscositySplitAndRestartedContinuesTheOneRankRun) {
+  auto j = small_scene("j2", 150, "leapfrog");
+  j["artificial_viscosity"] = {{"alpha", 0}, {"beta", 0}, {"bulk_linear", 0.06}, {"bulk_quadratic", 1.5}};
+  expect_split_restarted_run_is_the_one_rank_run(j, "annsph_test_mpi_bulk");
+}
+
+// So are the strain rates the reconstructed viscosity (model.md eq. (34c)) reads of its neighbours; with the mirror
+// anvil, of the images too.
+TEST(Decomposition, ReconstructedViscositySplitAndRestartedContinuesTheOneRankRun) {
+  for (const bool mirror : {false, true}) {
+    SCOPED_TRACE(mirror ? "mirror" : "kinematic");
+    auto j = small_scene("j2", 150, "leapfrog");
+    j["artificial_viscosity"] = {{"velocities", "reconstructed"}};
+    if (mirror) j["anvil"] = {{"separation", "none"}, {"boundary", "mirror"}};
+    expect_split_restarted_run_is_the_one_rank_run(j, mirror ? "annsph_test_mpi_rec_mirror" : "annsph_test_mpi_rec");
+  }
 }
 
 TEST(Decomposition, RestartOnAnotherRankCountContinuesTheOneRankRun) {
