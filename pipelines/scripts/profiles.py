@@ -23,14 +23,15 @@ def read_profile(path):
 
 
 def face_check_word(summary):
-    """sph-taylor's verdict on whether the face is a footprint (summary.json face_check): ok, lifted, flange or
-    both; '-' for a summary from before the check."""
+    """sph-taylor's verdict on whether the face is a footprint (summary.json face_check): ok, or what is wrong
+    (lifted, flange, flared, joined by '+'); '-' for a summary from before the check."""
     c = summary.get("face_check")
     if c is None:
         return "-"
     if c["ok"]:
         return "ok"
-    return "+".join(w for w, on in (("lifted", c["lifted"]), ("flange", c["flanged"])) if on)
+    signs = (("lifted", c["lifted"]), ("flange", c["flanged"]), ("flared", c.get("flared", False)))
+    return "+".join(w for w, on in signs if on)
 
 
 def settle_time(ts_path, L0, Lf):

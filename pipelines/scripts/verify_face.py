@@ -147,7 +147,7 @@ def main():
           "largest radius within h of the lowest particle; z_low: height of the lowest lattice plane; D_max: the largest "
           "plane diameter (caliper) of the final profile (a face that jets: z_low lifted, D_max several D0); face: "
           "sph-taylor's face_check (lifted: the lowest plane more than h/8 above the lowest particle; flange: a "
-          "plane 5 %% wider than the face)."
+          "plane 5 %% wider than the face; flared: the face 1.75 times as wide as the plane D0/4 above it)."
           % ((a.cfl,) + FEM_L + FEM_R), "",
           "| variant | keys | h mm | L mm | R centre | R caliper | R area | R_inner | n_rim | R_band | z_low | D_max | face | energy error | end |",
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]

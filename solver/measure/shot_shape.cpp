@@ -13,7 +13,7 @@ ShotShape measure_shape(const sph::Particles& p, double L0, double D0, double h)
   const auto face_gauge = FootprintGauge::calibrate(lowest_layer(rod0.x[0], rod0.x[1], rod0.x[2], h), D0);
   const auto profile_gauge = ProfileGauge::calibrate(rod0.x[0], rod0.x[1], rod0.x[2], h, D0);
   ShotShape s{face_gauge.face(lowest_layer(p.x[0], p.x[1], p.x[2], h)), profile_gauge.measure(p.x[0], p.x[1], p.x[2]), {}};
-  s.check = check_face(p.x[2], s.profile, s.face, h);
+  s.check = check_face(p.x[2], s.profile, s.face, h, D0);
   return s;
 }
 

@@ -1,5 +1,5 @@
-// measure/face_check.hpp: a face flat on the anvil or in flight passes; a lifted rim or a plane
-// wider than the face is reported.
+// measure/face_check.hpp: a face flat on the anvil or in flight passes; a lifted rim, a plane wider than
+// the face, or a face far wider than the rod just above it is reported.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -100,8 +100,37 @@ TEST(FaceCheck, APlaneWiderThanTheFaceIsReported) {
   EXPECT_NE(s.check.problem().find("flange"), std::string::npos) << s.check.problem();
 }
 
+namespace {
+// The face (the lowest two planes) widened by the factor f over the mushroom, flat on the anvil: the way a held
+// face jets.
+m::ShotShape disc(double f) {
+  Particles p = rod();
+  mushroom(p);
+  for (std::size_t i = 0; i < p.n; ++i)
+    if (p.x[2][i] < 0.6 * kH) p.x[0][i] *= f, p.x[1][i] *= f;
+  return m::measure_shape(p, kL0, kD0, kH);
+}
+}  // namespace
+
+TEST(FaceCheck, AFaceFarWiderThanTheRodJustAboveItIsReported) {
+  const m::ShotShape steep = disc(1.35);  // a steep mushroom: face / plane D0/4 above about 1.6
+  const double steep_ratio = steep.check.face_caliper / steep.check.above_diameter;
+  EXPECT_TRUE(steep.check.ok()) << steep.check.problem();
+  EXPECT_GT(steep_ratio, 1.5);
+  const m::ShotShape s = disc(1.6);
+  const double ratio = s.check.face_caliper / s.check.above_diameter;
+  EXPECT_LT(ratio, 2.0) << "a looser limit would pass it";
+  EXPECT_TRUE(s.check.flared) << ratio;
+  std::printf("[ measured ] face / plane D0/4 above %.3f (passes) and %.3f (reported)\n", steep_ratio, ratio);
+  EXPECT_NEAR(s.check.above_z - s.check.lowest_plane_z, 0.25 * kD0, kH);
+  EXPECT_FALSE(s.check.lifted);
+  EXPECT_FALSE(s.check.flanged);
+  EXPECT_FALSE(s.check.ok());
+  EXPECT_NE(s.check.problem().find("jetted"), std::string::npos) << s.check.problem();
+}
+
 TEST(FaceCheck, NothingMeasuredIsNotOkAndAOneParticleFaceIsNoFlange) {
-  const m::FaceCheck none = m::check_face({}, {}, m::Diameters{}, kH);
+  const m::FaceCheck none = m::check_face({}, {}, m::Diameters{}, kH, kD0);
   EXPECT_FALSE(none.checked);
   EXPECT_FALSE(none.ok());
   EXPECT_NE(none.problem().find("not checked"), std::string::npos);
