@@ -132,6 +132,7 @@ def main():
         row["R_inner_mm"], row["n_rim"], row["R_band_mm"] = (rr[0] * 1e3, rr[1], rr[2] * 1e3) if rr else (float("nan"),) * 3
         ps = profile_shape(d)
         row["z_low_mm"], row["D_max_mm"] = (ps[0] * 1e3, ps[1] * 1e3) if ps else (float("nan"),) * 2
+        row["flare"] = s.get("face_check", {}).get("face_over_plane_above")
         row["face_check"] = face_check_word(s)
         row.update({"stop_time_us": s["stop_time_s"] * 1e6, "energy_error": s["energy_error"],
                     "end_reason": s["end_reason"], "wall_s": s["wall_time_s"]})
@@ -145,17 +146,18 @@ def main():
           "Leapfrog step, CFL %g. FEM: L %g-%g mm, R %g-%g mm. R_inner: largest radius in the lowest layer of the "
           "particles that did not start on the rod's outer ring; n_rim: lowest-layer particles beyond it; R_band: "
           "largest radius within h of the lowest particle; z_low: height of the lowest lattice plane; D_max: the largest "
-          "plane diameter (caliper) of the final profile (a face that jets: z_low lifted, D_max several D0); face: "
+          "plane diameter (caliper) of the final profile (a face that jets: z_low lifted, D_max several D0); flare: the face's "
+          "caliper over the plane's D0/4 above it (Taylor mushrooms 1.1-1.5, jetting faces 1.8-2.9); face: "
           "sph-taylor's face_check (lifted: the lowest plane more than h/8 above the lowest particle; flange: a "
           "plane 5 %% wider than the face; flared: the face 1.75 times as wide as the plane D0/4 above it)."
           % ((a.cfl,) + FEM_L + FEM_R), "",
-          "| variant | keys | h mm | L mm | R centre | R caliper | R area | R_inner | n_rim | R_band | z_low | D_max | face | energy error | end |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| variant | keys | h mm | L mm | R centre | R caliper | R area | R_inner | n_rim | R_band | z_low | D_max | flare | face | energy error | end |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        md.append("| %s | %s | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %.3f | %.2f | %.2f | %s | %.2g | %s |" % (
+        md.append("| %s | %s | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %.3f | %.2f | %.2f | %s | %s | %.2g | %s |" % (
             r["variant"], r["keys"] or "-", r["h_mm"], r["L_mm"], r["R_centre_mm"], r["R_caliper_mm"], r["R_area_mm"],
-            r["R_inner_mm"], r["n_rim"], r["R_band_mm"], r["z_low_mm"], r["D_max_mm"], r["face_check"], r["energy_error"],
-            r["end_reason"]))
+            r["R_inner_mm"], r["n_rim"], r["R_band_mm"], r["z_low_mm"], r["D_max_mm"],
+            "-" if r["flare"] is None else "%.2f" % r["flare"], r["face_check"], r["energy_error"], r["end_reason"]))
     if stopped:
         md += ["", "Stopped with a diagnostic (failure.json), not in the table: " + "; ".join(stopped) + "."]
     open(os.path.join(a.out, "face.md"), "w").write("\n".join(md) + "\n")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""verify_face.py: each variant's row in face.md with its profile's lowest plane and largest diameter and sph-taylor's face check, and a variant that stops with sph-taylor's own diagnostic
+"""verify_face.py: each variant's row in face.md with its profile's lowest plane and largest diameter, its flare and sph-taylor's face check, and a variant that stops with sph-taylor's own diagnostic
 (failure.json) reported with its step, not failing the study; the unchanged bar failing does fail it. The solver
 is a stand-in script that writes what sph-taylor writes. Exit status 1 on a failed check."""
 import os
@@ -27,10 +27,13 @@ summary = {'scene': s, 'final_length_mm': 21.5, 'final_diameter_mm': 14.4, 'stop
            'end_reason': 'rod at rest', 'wall_time_s': 1,
            'final_face_diameter_estimators_mm': {'centre_radius': 14.4, 'mean_caliper': 14.2, 'hull_area': 14.1}}
 # sph-taylor's verdict (the unchanged bar's summary is one from before the check)
-verdict = {'bulk': (False, True), 'fine': (False, False), 'both': (True, True)}
+# (lifted, flanged, flared, the face over the plane D0/4 above it; None: a summary from before the flare sign)
+verdict = {'bulk': (False, True, False, None), 'fine': (False, False, False, 1.19), 'both': (True, True, True, 2.31)}
 if name in verdict:
-    lifted, flanged = verdict[name]
-    summary['face_check'] = {'ok': not (lifted or flanged), 'lifted': lifted, 'flanged': flanged, 'problem': '...'}
+    lifted, flanged, flared, flare = verdict[name]
+    summary['face_check'] = {'ok': not (lifted or flanged or flared), 'lifted': lifted, 'flanged': flanged, 'problem': '...'}
+    if flare is not None:
+        summary['face_check'].update({'flared': flared, 'face_over_plane_above': flare})
 json.dump(summary, open(os.path.join(out, 'summary.json'), 'w'))
 with open(os.path.join(out, 'profile.csv'), 'w') as f:
     f.write('# final profile D(z); SI units\\nz_m,particles,diameter_centre_radius_m,diameter_mean_caliper_m,diameter_hull_area_m\\n'
@@ -57,11 +60,11 @@ with tempfile.TemporaryDirectory() as d:
     check("a variant stopped with a diagnostic: exit 0 (%s)" % r.stdout.strip()[-200:], r.returncode == 0)
     check("the finished runs have their rows", "| leapfrog | - | 0.80 | 21.500 | 7.200 |" in md and "| bulk |" in md)
     check("the profile's lowest plane and largest diameter (caliper), in mm, and sph-taylor's face check",
-          "| 0.10 | 22.00 | flange | -0.005 | rod at rest |" in md)
-    check("a summary without the face check says so", "| 0.10 | 22.00 | - | -0.005 | rod at rest |" in md)
+          "| 0.10 | 22.00 | - | flange | -0.005 | rod at rest |" in md)
+    check("a summary without the face check says so", "| 0.10 | 22.00 | - | - | -0.005 | rod at rest |" in md)
     rows = {l.split("|")[1].strip(): l for l in md.splitlines() if l.startswith("| ")}
-    check("a face that is a footprint reads ok, one lifted with a flange both",
-          "| 22.00 | ok |" in rows.get("fine", "") and "| 22.00 | lifted+flange |" in rows.get("both", ""))
+    check("a face that is a footprint reads ok with its flare, one lifted, flanged and flared all three",
+          "| 22.00 | 1.19 | ok |" in rows.get("fine", "") and "| 22.00 | 2.31 | lifted+flange+flared |" in rows.get("both", ""))
     check("the stopped one is named with its step and detail",
           "`stops` at h = 0.8 mm stopped at step 77: density = -1" in md and "| stops |" not in md)
 with tempfile.TemporaryDirectory() as d:
