@@ -9,9 +9,9 @@
 #include "../material/material_config.hpp"
 #include "../material/tensor3.hpp"
 #include "../sph/bulk_viscosity.hpp"
-#include "../sph/viscosity_reconstruction.hpp"
 #include "../sph/kernel_normalisation.hpp"
 #include "../sph/rates.hpp"
+#include "../sph/viscosity_reconstruction.hpp"
 
 namespace annsph::run {
 Simulation::Simulation(scene::Scene s, parallel::Comm comm)

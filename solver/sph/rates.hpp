@@ -15,6 +15,9 @@
 // stiffens the impact face's edge, where A is far from I. The default is none ("article"): the sums
 // as printed, whose budget closes to a few per cent (figures: bench/results/design_measurements.md).
 //
+// With p.av_reconstruct the viscosity (34) is formed on each pair's reconstructed midpoint velocities, (34c), from
+// p.strain_rate of the particle and its neighbours (sph/viscosity_reconstruction.hpp).
+//
 // Two ways to call them: all in one pass (compute_rates, explicit and symplectic Euler), or split
 // into the force pass and the kinematic pass the central-difference (leapfrog) step needs. The
 // force pass uses A from the last kinematic pass (out.A). With p.mirror_anvil the split passes also
