@@ -12,7 +12,7 @@
 //   flared:  the face wider (mean caliper) than the plane D0/4 above it by more than 1.75 times: a thin
 //            disc on a barely deformed rod, which is how a face held on the anvil (anvil/separation
 //            "none", the mirror) jets, flat, so that it neither lifts nor has a wider plane above it.
-//            Measured (model.md §9): Taylor mushrooms 1.08-1.10 (copper shots), 1.18-1.52 (the j2
+//            Measured (model.md §9): Taylor mushrooms 1.02-1.10 (copper shots), 1.18-1.52 (the j2
 //            bar, h = 0.8-0.2 mm); jetting faces 1.81-2.90.
 #include <span>
 #include <string>
