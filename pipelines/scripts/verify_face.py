@@ -147,7 +147,7 @@ def main():
           "particles that did not start on the rod's outer ring; n_rim: lowest-layer particles beyond it; R_band: "
           "largest radius within h of the lowest particle; z_low: height of the lowest lattice plane; D_max: the largest "
           "plane diameter (caliper) of the final profile (a face that jets: z_low lifted, D_max several D0); flare: the face's "
-          "caliper over the plane's D0/4 above it (Taylor mushrooms 1.1-1.5, jetting faces 1.8-2.9); face: "
+          "caliper over the plane's D0/4 above it (Taylor mushrooms 1.0-1.5, jetting faces 1.8-2.9); face: "
           "sph-taylor's face_check (lifted: the lowest plane more than h/8 above the lowest particle; flange: a "
           "plane 5 %% wider than the face; flared: the face 1.75 times as wide as the plane D0/4 above it)."
           % ((a.cfl,) + FEM_L + FEM_R), "",
