@@ -48,43 +48,42 @@ struct Particles {
   void resize(std::size_t count);
 };
 
-// What a neighbour contributes to the SPH sums, packed field by field (structure of arrays) so
-// that the pair sums load a window of consecutive particles with one vector load per field
-// (sph/rates.cpp). T is the stress sigma, or sigma A with the consistent gradient correction:
-// NT = 6 stores a symmetric T (xx xy xz yy yz zz), NT = 9 a general one, row-major. Each field is
-// padded past n so that a window starting near the end stays inside; entries nobody packed hold
-// harmless values (far away, unit density), so masked-out lanes never produce inf or NaN.
-template <int NT>
-struct PairFields {
-  enum Field { x, y, z, vx, vy, vz, rho, P, c, inv_rho, T0, count = T0 + NT };
-  static constexpr std::size_t kPad = 8;
-  std::size_t stride = 0;
-  std::vector<double> data;
-  double* operator[](int f) { return data.data() + f * stride; }
-  const double* operator[](int f) const { return data.data() + f * stride; }
-  void resize(std::size_t n) {
-    if (stride == n + kPad) return;
-    stride = n + kPad;
-    data.assign(count * stride, 0.0);
-    for (int f : {x, y, z}) std::fill_n((*this)[f], stride, 1e30);
-    for (int f : {rho, inv_rho}) std::fill_n((*this)[f], stride, 1.0);
-  }
-};
-
-// The strain rates (xx xy xz yy yz zz) the pair sums reconstruct with (34c), packed and padded like
-// PairFields; padding holds 0, which reconstructs nothing.
-struct StrainRatePack {
+// N per-particle columns in one block, each padded past n so that a window of neighbours starting near
+// the end stays inside (sph/rates.cpp loads a window of consecutive particles with one vector load).
+template <int N>
+struct PaddedColumns {
   static constexpr std::size_t kPad = 8;
   std::size_t stride = 0;
   std::vector<double> data;
   double* operator[](int k) { return data.data() + k * stride; }
   const double* operator[](int k) const { return data.data() + k * stride; }
-  void resize(std::size_t n) {
-    if (stride == n + kPad) return;
+  // sized for n particles, every entry 0; false (and nothing touched) when it already was
+  bool resize(std::size_t n) {
+    if (stride == n + kPad) return false;
     stride = n + kPad;
-    data.assign(6 * stride, 0.0);
+    data.assign(N * stride, 0.0);
+    return true;
   }
 };
+
+// What a neighbour contributes to the SPH sums, packed field by field (structure of arrays). T is the
+// stress sigma, or sigma A with the consistent gradient correction: NT = 6 stores a symmetric T (xx xy
+// xz yy yz zz), NT = 9 a general one, row-major. Entries nobody packed hold harmless values (far away,
+// unit density), so masked-out lanes never produce inf or NaN.
+template <int NT>
+struct PairFields : PaddedColumns<10 + NT> {
+  enum Field { x, y, z, vx, vy, vz, rho, P, c, inv_rho, T0, count = T0 + NT };
+  static_assert(count == 10 + NT);
+  void resize(std::size_t n) {
+    if (!PaddedColumns<10 + NT>::resize(n)) return;
+    for (int f : {x, y, z}) std::fill_n((*this)[f], this->stride, 1e30);
+    for (int f : {rho, inv_rho}) std::fill_n((*this)[f], this->stride, 1.0);
+  }
+};
+
+// The strain rates (xx xy xz yy yz zz) the pair sums reconstruct with (34c); padding holds 0, which
+// reconstructs nothing.
+using StrainRatePack = PaddedColumns<6>;
 
 // Rates from the SPH sums (model.md eqs. (32), (33), (36), (37)), and the sums' scratch space.
 struct Rates {
