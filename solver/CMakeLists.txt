@@ -6,13 +6,13 @@
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   measure/footprint.cpp measure/face_check.cpp measure/shot_shape.cpp
-  sph/particles.cpp sph/bulk_viscosity.cpp sph/viscosity_reconstruction.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/rod_geometry.cpp
+  sph/particles.cpp sph/total_lagrangian.cpp sph/bulk_viscosity.cpp sph/viscosity_reconstruction.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/rod_geometry.cpp
   material/material.cpp material/elastic.cpp material/j2.cpp material/j2_config.cpp material/material_config.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_config.cpp material/dislocation/dislocation_material_vtable.cpp
   material/eos/solver_eos.cpp material/eos/eos_config.cpp
   parallel/partition.cpp parallel/exact_sum.cpp parallel/comm.cpp parallel/halo.cpp parallel/migrate.cpp run/simulation_parallel.cpp
   scene/scene.cpp scene/scene_identity.cpp run/simulation.cpp
-  run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp
+  run/integrators/integrator.cpp run/integrators/euler.cpp run/integrators/symplectic.cpp run/integrators/leapfrog.cpp run/integrators/leapfrog_total_lagrangian.cpp
   io/snapshot_fields.cpp io/snapshot_xyz.cpp io/particle_h5.cpp io/snapshot_h5.cpp io/checkpoint.cpp
   shot/timeseries.cpp shot/output_schedule.cpp shot/summary.cpp shot/profile_csv.cpp shot/restart.cpp shot/shot_runner.cpp)
 # The pair sums are explicit SIMD (simd/simd.hpp, in sph/rates.cpp); these flags let GCC keep

@@ -26,6 +26,8 @@ std::vector<Named> fields(sph::Particles& p, material::Material& m, sph::Tensor&
   for (int k = 0; k < 9; ++k) v.push_back({"gradient_correction_" + std::to_string(k), &correction[k], "1"});
   // the viscous pressure the next step's sums add to P (model.md eq. (34b)); only a scene with it has it
   if (!p.q.empty()) v.push_back({"bulk_viscous_pressure", &p.q, "Pa"});
+  // F's smallest stretch, which the next step's size depends on (model.md §6.10); only a total-Lagrangian scene
+  if (!p.stretch.empty()) v.push_back({"smallest_stretch", &p.stretch, "1"});
   // the strain rates the next step's viscosity reconstructs with (model.md eq. (34c)); only a scene with it
   if (!p.strain_rate[0].empty())
     for (int k = 0; k < 6; ++k) v.push_back({"viscosity_strain_rate_" + std::to_string(k), &p.strain_rate[k], "1/s"});
@@ -204,6 +206,9 @@ run::RunState read_checkpoint(const std::string& path, const OwnedParticles& sto
   // likewise for the reconstructed viscosity: D starts at 0 and is the next kinematic pass's after one step
   if (!p.strain_rate[0].empty() && !f.exists("/viscosity_strain_rate_0"))
     std::erase_if(named, [&](const Named& n) { return n.name.starts_with("viscosity_strain_rate_"); });
+  // and for the total-Lagrangian step's stretch: 1 (the reference configuration) until the next kinematic pass
+  if (!p.stretch.empty() && !f.exists("/smallest_stretch"))
+    std::erase_if(named, [&](const Named& n) { return n.f == &p.stretch; });
   s.eos_state = f.exists("/eos/T");
   if (s.eos_state)
     for (auto& n : eos_fields(p)) named.push_back({"eos/" + n.name, n.f, n.units});

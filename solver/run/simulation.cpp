@@ -11,6 +11,7 @@
 #include "../sph/bulk_viscosity.hpp"
 #include "../sph/kernel_normalisation.hpp"
 #include "../sph/rates.hpp"
+#include "../sph/total_lagrangian.hpp"
 #include "../sph/viscosity_reconstruction.hpp"
 
 namespace annsph::run {
@@ -18,7 +19,7 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
     : scene_(std::move(s)), comm_(comm), nl_(scene_.skin_fraction * scene_.spacing) {
   eos_ = material::make_solver_eos(scene_.eos, scene_.T0);
   material_ = material::make_material(scene_.material);
-  integrator_ = make_integrator(scene_.integrator);
+  integrator_ = make_integrator(scene_.integrator, scene_.total_lagrangian);
   // each rank places its own slab only, with the ids and coordinates of the whole rod (the halo
   // joins at the list build)
   const sph::RodLattice lattice(scene_.length, scene_.diameter, scene_.spacing);
@@ -36,6 +37,8 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   p_.mirror_anvil = scene_.anvil_mirror;
   if (scene_.bulk_viscosity.on()) p_.q.assign(p_.n, 0.0);  // the rod starts in rigid motion: no compression
   p_.av_reconstruct = scene_.av_reconstruct;
+  p_.hourglass = scene_.hourglass;
+  if (scene_.total_lagrangian) p_.stretch.assign(p_.n, 1.0);  // the reference configuration
   if (p_.av_reconstruct)
     for (auto& d : p_.strain_rate) d.assign(p_.n, 0.0);  // rigid motion
   anvil_.z_wall = scene_.anvil_standoff * scene_.spacing;  // default h/4: half a plane spacing above the anvil face
@@ -212,7 +215,11 @@ std::optional<Failure> Simulation::check_eos_box() const {
 
 double Simulation::stable_dt() const {
   double cmax = 0;
-  for (std::size_t i = p_.first; i < p_.last; ++i) cmax = std::max(cmax, p_.c[i]);
+  if (scene_.total_lagrangian) {
+    cmax = sph::tl_max_wave_rate(p_);  // (38) on the deformed spacing (model.md §6.10)
+  } else {
+    for (std::size_t i = p_.first; i < p_.last; ++i) cmax = std::max(cmax, p_.c[i]);
+  }
   return scene_.cfl * p_.h / comm_.max(cmax);  // (38)
 }
 

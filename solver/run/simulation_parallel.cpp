@@ -45,7 +45,8 @@ std::vector<sph::Field*> Simulation::stored_fields() {
   std::vector<sph::Field*> f;
   for (auto* v : {&p_.x, &p_.v, &nl_.build_positions(), &rates_.dv})
     for (auto& c : *v) f.push_back(&c);
-  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.K, &p_.c, &p_.wdot_work, &p_.q, &rates_.drho, &rates_.dE, &rates_.anvil_v2})
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.K, &p_.c, &p_.wdot_work, &p_.q, &p_.stretch, &rates_.drho, &rates_.dE,
+                  &rates_.anvil_v2})
     f.push_back(s);
   for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.L, &rates_.A})
     for (auto& c : *t) f.push_back(&c);
@@ -73,6 +74,8 @@ void Simulation::rebase(std::size_t base, std::size_t n) {
 
 void Simulation::update_neighbours() {
   const bool first = !nl_.built_for(p_);
+  // the total-Lagrangian sums run over the reference configuration, which is the list's first build
+  if (scene_.total_lagrangian && !first) return;
   if (!nl_.moved_beyond_skin(p_, [&](std::int64_t* s) { comm_.sum(s, 3); }, [&](bool b) { return comm_.any(b); }))
     return;
   if (!first && !comm_.serial() && clock_.steps - balanced_at_ >= 50) balance();
@@ -100,7 +103,7 @@ std::vector<sph::Field*> Simulation::state_fields() {
   std::vector<sph::Field*> f;
   for (auto* v : {&p_.x, &p_.v, &nl_.build_positions()})
     for (auto& c : *v) f.push_back(&c);
-  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.q}) f.push_back(s);
+  for (auto* s : {&p_.rho, &p_.E, &p_.P, &p_.T, &p_.q, &p_.stretch}) f.push_back(s);
   for (auto* t : {&p_.u, &p_.w, &p_.S, &rates_.A})
     for (auto& c : *t) f.push_back(&c);
   for (auto& c : p_.strain_rate) f.push_back(&c);

@@ -12,7 +12,7 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   const JsonReader r(j, name);
   r.reject_unknown({"description", "rod", "particles", "impact_velocity_m_s", "initial_temperature_K", "material",
                     "eos", "time", "orientation_seed", "neighbour_skin_fraction", "kernel_normalisation", "velocity_gradient", "artificial_viscosity", "anvil",
-                    "output"});
+                    "formulation", "hourglass_control", "output"});
   Scene s;
   const JsonReader rod = r.child("rod");
   rod.reject_unknown({"length_m", "diameter_m"});
@@ -88,6 +88,22 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
     // face layer a plane spacing (h/2) away; nearer, the face layer would meet (at 0: coincide with) its own images
     if (s.anvil_mirror && s.anvil_standoff != 0.25)
       an->fail("boundary", "\"kinematic\" with anvil/standoff_h other than 0.25 (the mirror's plane is h/4 below the centres)");
+  }
+  s.total_lagrangian = r.one_of("formulation", {"updated_lagrangian", "total_lagrangian"}, "updated_lagrangian") ==
+                       "total_lagrangian";
+  if (r.has("hourglass_control") && !s.total_lagrangian)
+    r.fail("hourglass_control", "no hourglass_control unless formulation is \"total_lagrangian\"");
+  s.hourglass = r.in_range("hourglass_control", 0.0, 100.0, 0.0);
+  if (s.total_lagrangian) {  // what the reference-configuration sums do not have (sph/total_lagrangian.hpp)
+    const auto refuse = [&](const std::string& other) {
+      r.fail("formulation", "\"updated_lagrangian\" with " + other + " (the total-Lagrangian sums need leapfrog, carry their "
+                            "own gradient correction and have neither (34c) nor the mirror)");
+    };
+    if (s.integrator != run::IntegratorKind::leapfrog)
+      refuse("time/integrator " + std::string(run::kIntegratorNames[static_cast<int>(s.integrator)]));
+    if (s.gradient_correction != sph::Correction::none) refuse("a velocity_gradient other than \"article\"");
+    if (s.av_reconstruct) refuse("artificial_viscosity/velocities \"reconstructed\"");
+    if (s.anvil_mirror) refuse("anvil/boundary \"mirror\"");
   }
   if (auto o = r.optional_child("output")) {
     o->reject_unknown({"timeseries_every_steps", "snapshot_every_s", "snapshot_fields", "snapshot_formats",

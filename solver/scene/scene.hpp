@@ -39,6 +39,10 @@ struct Scene {
   sph::BulkViscosity bulk_viscosity;        // /artificial_viscosity/bulk_{linear,quadratic} (model.md eq. (34b)); off
   bool av_reconstruct = false;              // /artificial_viscosity/velocities "reconstructed": (34) on (34c); "pair"
   double anvil_standoff = 0.25;             // /anvil/standoff_h: particle centres kept this x h above the face
+  // /formulation "total_lagrangian": the sums over the reference configuration (sph/total_lagrangian.hpp, model.md
+  // §6.10), with /hourglass_control's alpha; "updated_lagrangian" (the article's): the sums of sph/rates.hpp
+  bool total_lagrangian = false;
+  double hourglass = 0;
   bool anvil_stick = false;                 // /anvil/friction "stick": contact removes tangential velocity
   bool anvil_hold = false;                  // /anvil/separation "none": a particle on the anvil plane cannot leave it
   bool anvil_mirror = false;                // /anvil/boundary "mirror": the sums see the rod's image in the anvil face

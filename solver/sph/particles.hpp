@@ -26,12 +26,14 @@ struct Particles {
   double av_alpha = 1, av_beta = 2;  // Monaghan's artificial viscosity coefficients (model.md eq. (34))
   bool mirror_anvil = false;  // the sums add the particles' images in the anvil plane z = 0 (model.md §6.7)
   bool av_reconstruct = false;  // (34) on reconstructed velocities, (34c) (sph/viscosity_reconstruction.hpp)
+  double hourglass = 0;  // alpha of the total-Lagrangian hourglass force (45) (sph/total_lagrangian.hpp)
   Vec3Field x, v;      // m, m/s
   Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, model.md §1)
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
   Tensor u, w, S;      // total strain, plastic strain, stress deviator (Pa)
   Field wdot_work;     // W/kg: (1 - eta) S : wdot / rho, plastic heating rate (model.md eq. (36))
   Field q;             // Pa, the bulk viscous pressure (34b), added to P in the sums; empty without it
+  Field stretch;       // 1, F's smallest principal stretch at the last kinematic pass (total-Lagrangian only, for (38))
   std::array<Field, 6> strain_rate;  // 1/s, D of the last kinematic pass (xx xy xz yy yz zz) for (34c); empty without it
   // Domain decomposition (parallel/): this process advances the particles [first, last) (local
   // indices) and mirrors the halo (local indices, ascending), particles other ranks own that its
@@ -97,6 +99,8 @@ struct Rates {
   // gradient correction -G^-1 per particle (identity where G is singular), from the last kinematic
   // pass; allocated only for a scene with a correction (empty: none, nothing reads it)
   Tensor A;
+  // total-Lagrangian sums only (sph/total_lagrangian.hpp): F, dF/dt and T of the last passes
+  Tensor tl_F, tl_Fdot, tl_T;
   Field anvil_v2; // m^2/s^2: twice the specific kinetic energy the anvil took in the step (run/integrators/anvil.hpp)
   void resize(std::size_t count, bool correction = true);
 };

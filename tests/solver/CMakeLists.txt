@@ -1,6 +1,7 @@
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(test_solver test_exact_sum.cpp test_kernel_and_sums.cpp test_materials.cpp test_dislocation.cpp test_simulation.cpp
-  test_scene_keys.cpp test_measure.cpp test_sph_taylor_hostile.cpp test_restart.cpp test_anvil.cpp test_bulk_viscosity.cpp test_face_check.cpp)
+  test_scene_keys.cpp test_measure.cpp test_sph_taylor_hostile.cpp test_restart.cpp test_anvil.cpp test_bulk_viscosity.cpp test_face_check.cpp
+  test_total_lagrangian.cpp)
 target_link_libraries(test_solver PRIVATE annsph_solver annsph_test_support GTest::gtest_main)
 target_compile_definitions(test_solver PRIVATE SPH_TAYLOR_EXE="$<TARGET_FILE:sph-taylor>"
                                                MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}" ANNSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

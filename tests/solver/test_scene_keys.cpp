@@ -148,6 +148,12 @@ std::vector<Case> documented_keys() {
       {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/anvil/friction", "stick"}}},  // refused
       {"/anvil/boundary", "mirror", {{"/anvil/separation", "none"}, {"/anvil/standoff_h", 0.1}}},  // refused
       {"/anvil/boundary", "rigid"},   // refused
+      {"/formulation", "total_lagrangian"},
+      {"/formulation", "total_lagrangian", {{"/time/integrator", "symplectic"}}},  // refused: leapfrog only
+      {"/formulation", "total_lagrangian", {{"/velocity_gradient", "corrected"}}},  // refused
+      {"/formulation", "eulerian"},  // refused
+      {"/hourglass_control", 0.3, {{"/formulation", "total_lagrangian"}}},
+      {"/hourglass_control", 0.3},  // refused: only with the total-Lagrangian sums
       {"/output/timeseries_every_steps", 5},
       {"/output/snapshot_every_s", 3e-7},
       {"/output/snapshot_fields", json::array({"density", "pressure"})},

@@ -331,6 +331,41 @@ TEST(Decomposition, ReconstructedViscositySplitAndRestartedContinuesTheOneRankRu
   }
 }
 
+// The total-Lagrangian sums (model.md §6.10) read F and T of the halo, keep the list of the reference configuration
+// through hand-overs and restarts, and never rebuild it.
+TEST(Decomposition, TotalLagrangianSplitAndRestartedContinuesTheOneRankRun) {
+  auto j = small_scene("j2", 150, "leapfrog");
+  j["formulation"] = "total_lagrangian";
+  j["hourglass_control"] = 0.1;
+  {
+    run::Simulation one(make(j)), dist(make(j), world());
+    for (int s = 0; s < 120; ++s) {
+      const bool f1 = one.step().has_value(), f2 = dist.step().has_value();
+      EXPECT_FALSE(f1 || f2) << "step " << s;
+    }
+    EXPECT_EQ(one.neighbour_builds(), 1);
+    EXPECT_EQ(dist.last_dt(), one.last_dt());
+    EXPECT_EQ(mismatches(dist, one), 0);
+  }
+  const auto dir = shared_dir("annsph_test_mpi_tl");
+  run::Simulation one(make(j));
+  checkpoint_on_ranks(j, 60, dir / "c.h5");
+  run::Simulation b(make(j), world());
+  shot::resume_from_checkpoint((dir / "c.h5").string(), b);
+  for (int s = 0; s < 120; ++s) EXPECT_FALSE(one.step().has_value());
+  for (int s = 0; s < 60; ++s) {
+    if (s == 20) {
+      std::vector<double> cost(world().size(), 1.0);
+      cost[0] = 4.0;
+      b.repartition(parallel::balanced_partition(parallel::block_partition(b.particles().total, world().size()), cost));
+    }
+    EXPECT_FALSE(b.step().has_value());
+  }
+  EXPECT_EQ(b.steps(), one.steps());
+  if (world().size() > 1) EXPECT_GT(world().sum(static_cast<long>(b.migrated())), 0);
+  EXPECT_EQ(mismatches(b, one), 0);
+}
+
 TEST(Decomposition, RestartOnAnotherRankCountContinuesTheOneRankRun) {
   auto j = small_scene("dislocation", 150, "leapfrog");
   const auto dir = shared_dir("annsph_test_mpi_restart_other");

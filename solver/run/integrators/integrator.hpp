@@ -42,6 +42,7 @@ class Integrator {
   virtual StepResult advance(StepContext& c, double dt, double dt_prev, long steps) const = 0;
 };
 
-std::unique_ptr<Integrator> make_integrator(IntegratorKind kind);
+// total_lagrangian: the sums of sph/total_lagrangian.hpp, with the leapfrog step only (nullptr otherwise)
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, bool total_lagrangian = false);
 
 }  // namespace annsph::run

@@ -8,6 +8,10 @@
 
 namespace annsph::run {
 
+// The kick (with the anvil's velocity form) and the drift, shared with the total-Lagrangian step
+void leapfrog_kick(StepContext& c, double dt, double dt_prev, long steps);
+void leapfrog_drift(StepContext& c, double dt);
+
 class Leapfrog : public Integrator {
  public:
   StepResult advance(StepContext& c, double dt, double dt_prev, long steps) const override;

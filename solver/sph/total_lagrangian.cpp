@@ -1,0 +1,284 @@
+#include "total_lagrangian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "kernel.hpp"
+
+namespace annsph::sph {
+namespace {
+
+inline double det3(const double a[9]) {
+  return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
+}
+
+// a^-1; false where |det a| <= tiny
+inline bool inverse3(const double a[9], double inv[9], double tiny) {
+  const double det = det3(a);
+  if (!(std::fabs(det) > tiny)) return false;
+  const double s = 1 / det;
+  inv[0] = s * (a[4] * a[8] - a[5] * a[7]), inv[1] = s * (a[2] * a[7] - a[1] * a[8]);
+  inv[2] = s * (a[1] * a[5] - a[2] * a[4]), inv[3] = s * (a[5] * a[6] - a[3] * a[8]);
+  inv[4] = s * (a[0] * a[8] - a[2] * a[6]), inv[5] = s * (a[2] * a[3] - a[0] * a[5]);
+  inv[6] = s * (a[3] * a[7] - a[4] * a[6]), inv[7] = s * (a[1] * a[6] - a[0] * a[7]);
+  inv[8] = s * (a[0] * a[4] - a[1] * a[3]);
+  return true;
+}
+
+inline void load(const Tensor& t, std::size_t i, double a[9]) {
+  for (int k = 0; k < 9; ++k) a[k] = t[k][i];
+}
+
+// a b, row-major
+inline void mul(const double a[9], const double b[9], double c[9]) {
+  for (int r = 0; r < 3; ++r)
+    for (int s = 0; s < 3; ++s) c[3 * r + s] = a[3 * r] * b[s] + a[3 * r + 1] * b[3 + s] + a[3 * r + 2] * b[6 + s];
+}
+
+// the smallest singular value of F: the square root of C = F^T F's smallest eigenvalue (closed form for a symmetric
+// 3x3 matrix, O. K. Smith 1961)
+double smallest_stretch(const double F[9]) {
+  double C[9];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) C[3 * a + b] = F[a] * F[b] + F[3 + a] * F[3 + b] + F[6 + a] * F[6 + b];
+  const double q = (C[0] + C[4] + C[8]) / 3;
+  const double p1 = C[1] * C[1] + C[2] * C[2] + C[5] * C[5];
+  const double p2 = (C[0] - q) * (C[0] - q) + (C[4] - q) * (C[4] - q) + (C[8] - q) * (C[8] - q) + 2 * p1;
+  double lambda = q;
+  if (p2 > 1e-30 * q * q) {
+    const double pp = std::sqrt(p2 / 6);
+    double B[9];
+    for (int k = 0; k < 9; ++k) B[k] = (C[k] - (k % 4 == 0 ? q : 0.0)) / pp;
+    const double r = std::clamp(det3(B) / 2, -1.0, 1.0);
+    const double phi = std::acos(r) / 3;
+    lambda = q + 2 * pp * std::cos(phi + 2 * kPi / 3);  // the smallest of the three
+  }
+  return std::sqrt(std::max(lambda, 0.0));
+}
+
+double reference_volume(const Particles& p) { return 0.5 * p.h * p.h * p.h; }  // the BCC lattice's (model.md §6.1)
+
+// The pair's viscous (34) and hourglass (45) force on i from j, at the current separation dx = x_i - x_j, with
+// dX = X_i - X_j, R = |dX|; Fi, Fj the two deformation gradients. Returns the force (N) in fv.
+struct PairDamping {
+  double m, h, V0, eps2, fs, alpha, beta, hg;  // fs: the kernel normalisation (34) uses
+  // pair k of rp, dx and dv at the pass's geometry
+  void operator()(const Particles& p, const ReferencePairs& rp, std::size_t i, std::size_t k, const double dx[3],
+                  const double dv[3], const double Fi[9], const double Fj[9], double fv[3]) const {
+    const std::size_t j = rp.j[k];
+    const double R = rp.R[k], dX[3] = {rp.dX[0][k], rp.dX[1][k], rp.dX[2][k]};
+    const double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2], r = std::sqrt(r2);
+    const double va = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+    fv[0] = fv[1] = fv[2] = 0;
+    if (va < 0 && r > 0) {
+      const double theta = -h * va / (r2 + eps2);
+      const double Theta = theta * (alpha * (p.c[i] + p.c[j]) + 2 * beta * theta) / (p.rho[i] + p.rho[j]);
+      // the reference kernel's gradient magnitude |f(R)| R along the current direction dx / r
+      const double f = fs * rp.f[k] * R / r;
+      for (int c = 0; c < 3; ++c) fv[c] -= m * m * f * Theta * dx[c];
+    }
+    if (hg > 0 && r > 0) {
+      // (45): the separation the two particles' F predict, (F_i + F_j) X_ji / 2, against the one they have (x_ji)
+      double delta = 0;
+      for (int c = 0; c < 3; ++c) {
+        const double predicted = -0.5 * ((Fi[3 * c] + Fj[3 * c]) * dX[0] + (Fi[3 * c + 1] + Fj[3 * c + 1]) * dX[1] +
+                                         (Fi[3 * c + 2] + Fj[3 * c + 2]) * dX[2]);
+        delta += (predicted + dx[c]) * -dx[c];
+      }
+      delta /= r;
+      const double K = 0.5 * (p.rho[i] * p.c[i] * p.c[i] + p.rho[j] * p.c[j] * p.c[j]);
+      const double mag = hg * K * V0 * V0 * rp.W[k] * delta / (R * R);
+      for (int c = 0; c < 3; ++c) fv[c] += mag * dx[c] / r;  // delta > 0: closer than F predicts, pushed apart
+    }
+  }
+};
+
+PairDamping damping(const Particles& p) {
+  const double h = p.h;
+  return {p.mass, h, reference_volume(p), 0.01 * h * h, p.kernel_scale, p.av_alpha, p.av_beta, p.hourglass};
+}
+
+}  // namespace
+
+std::size_t ReferencePairs::bytes() const {
+  std::size_t b = offset.capacity() * sizeof(std::size_t) + j.capacity() * sizeof(std::uint32_t);
+  for (const auto* v : {&dX[0], &dX[1], &dX[2], &R, &f, &W, &g[0], &g[1], &g[2]}) b += v->capacity() * sizeof(double);
+  for (const auto& c : shape) b += c.capacity() * sizeof(double);
+  return b;
+}
+
+ReferencePairs reference_pairs(const Particles& p, const NeighbourList& nl, const Vec3Field& X) {
+  ReferencePairs rp;
+  rp.first = p.first;
+  const std::size_t own = p.last - p.first;
+  const double h = p.h, rmax2 = 4 * h * h, fp = kernel_f_prefactor(h), V0 = reference_volume(p);
+  rp.offset.assign(own + 1, 0);
+  for (std::size_t k = 0; k < own; ++k) {  // the pairs, in list order
+    const std::size_t i = p.first + k;
+    const NeighbourList::Windows ws = nl.windows_of(i);
+    for (const std::uint32_t* w = ws.begin; w != ws.end; ++w) {
+      const std::uint32_t j0 = NeighbourList::window_first(*w);
+      const unsigned mask = NeighbourList::window_mask(*w);
+      for (int l = 0; l < NeighbourList::kWindow; ++l) {
+        if (!((mask >> l) & 1u)) continue;
+        const std::uint32_t j = j0 + l;
+        const double d[3] = {X[0][i] - X[0][j], X[1][i] - X[1][j], X[2][i] - X[2][j]};
+        const double R2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (!(R2 < rmax2)) continue;
+        const double R = std::sqrt(R2);
+        rp.j.push_back(j);
+        for (int c = 0; c < 3; ++c) rp.dX[c].push_back(d[c]);
+        rp.R.push_back(R), rp.f.push_back(fp * kernel_f_shape(R / h)), rp.W.push_back(kernel_W(R, h));
+      }
+    }
+    rp.offset[k + 1] = rp.j.size();
+  }
+  for (auto& s : rp.shape) s.assign(p.n, 0.0);
+  for (auto& c : rp.g) c.assign(rp.j.size(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < own; ++k) {
+    const std::size_t i = p.first + k;
+    double M[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    for (std::size_t q = rp.offset[k]; q < rp.offset[k + 1]; ++q) {
+      const double d[3] = {rp.dX[0][q], rp.dX[1][q], rp.dX[2][q]}, f = V0 * rp.f[q];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) M[3 * a + b] -= d[a] * d[b] * f;  // X_ba (x) X_ab f
+    }
+    double Mi[9], S[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    if (inverse3(M, Mi, 1e-6))
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) S[3 * a + b] = Mi[3 * b + a];
+    for (int c = 0; c < 9; ++c) rp.shape[c][i] = S[c];
+    for (std::size_t q = rp.offset[k]; q < rp.offset[k + 1]; ++q) {
+      const double d[3] = {rp.dX[0][q], rp.dX[1][q], rp.dX[2][q]}, f = V0 * rp.f[q];
+      for (int a = 0; a < 3; ++a) rp.g[a][q] = f * (S[3 * a] * d[0] + S[3 * a + 1] * d[1] + S[3 * a + 2] * d[2]);
+    }
+  }
+  return rp;
+}
+
+void tl_deformation(const Particles& p, const ReferencePairs& rp, double shift, Tensor& F, Tensor* Fdot) {
+  for (auto& f : F) f.resize(p.n, 0.0);
+  if (Fdot)
+    for (auto& f : *Fdot) f.resize(p.n, 0.0);
+  const std::size_t own = rp.offset.size() - 1;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < own; ++k) {
+    const std::size_t i = rp.first + k;
+    double Fi[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, Di[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double xi[3], vi[3];
+    for (int c = 0; c < 3; ++c) vi[c] = p.v[c][i], xi[c] = p.x[c][i] + shift * vi[c];
+    for (std::size_t q = rp.offset[k]; q < rp.offset[k + 1]; ++q) {
+      const std::size_t j = rp.j[q];
+      const double g[3] = {rp.g[0][q], rp.g[1][q], rp.g[2][q]};
+      for (int a = 0; a < 3; ++a) {
+        const double vj = p.v[a][j], xb = p.x[a][j] + shift * vj - xi[a], vb = vj - vi[a];
+        for (int b = 0; b < 3; ++b) Fi[3 * a + b] += xb * g[b], Di[3 * a + b] += vb * g[b];
+      }
+    }
+    for (int c = 0; c < 9; ++c) F[c][i] = Fi[c];
+    if (Fdot)
+      for (int c = 0; c < 9; ++c) (*Fdot)[c][i] = Di[c];
+  }
+}
+
+void tl_stress(const Particles& p, const Tensor& F, const ReferencePairs& rp, bool deviatoric, Tensor& T) {
+  for (auto& t : T) t.resize(p.n, 0.0);
+  const double V0 = reference_volume(p);
+  const bool q = !p.q.empty();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = p.first; i < p.last; ++i) {
+    double Fi[9], Finv[9], S[9], sig[9];
+    load(F, i, Fi);
+    load(rp.shape, i, S);
+    const double P = q ? p.P[i] + p.q[i] : p.P[i];
+    for (int k = 0; k < 9; ++k) sig[k] = (deviatoric ? p.S[k][i] : 0.0) - (k % 4 == 0 ? P : 0.0);
+    double out[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    if (inverse3(Fi, Finv, 1e-12)) {
+      const double J = p.mass / (V0 * p.rho[i]);
+      double FinvT[9], a[9];
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) FinvT[3 * k + l] = J * Finv[3 * l + k];
+      mul(sig, FinvT, a);
+      mul(a, S, out);
+    }
+    for (int k = 0; k < 9; ++k) T[k][i] = out[k];
+  }
+}
+
+void tl_forces(const Particles& p, const ReferencePairs& rp, const Tensor& F, const Tensor& T, Rates& out) {
+  const double V0 = reference_volume(p), inv_m = 1 / p.mass;
+  const PairDamping damp = damping(p);
+  const std::size_t own = rp.offset.size() - 1;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < own; ++k) {
+    const std::size_t i = rp.first + k;
+    double Ti[9], Fi[9];
+    load(T, i, Ti);
+    load(F, i, Fi);
+    double a[3] = {0, 0, 0};
+    for (std::size_t q = rp.offset[k]; q < rp.offset[k + 1]; ++q) {
+      const std::size_t j = rp.j[q];
+      const double f = V0 * V0 * rp.f[q], d[3] = {rp.dX[0][q], rp.dX[1][q], rp.dX[2][q]};
+      for (int c = 0; c < 3; ++c)
+        a[c] += f * ((Ti[3 * c] + T[3 * c][j]) * d[0] + (Ti[3 * c + 1] + T[3 * c + 1][j]) * d[1] +
+                     (Ti[3 * c + 2] + T[3 * c + 2][j]) * d[2]);
+      double Fj[9], dx[3], dv[3], fv[3];
+      load(F, j, Fj);
+      for (int c = 0; c < 3; ++c) dx[c] = p.x[c][i] - p.x[c][j], dv[c] = p.v[c][i] - p.v[c][j];
+      damp(p, rp, i, q, dx, dv, Fi, Fj, fv);
+      for (int c = 0; c < 3; ++c) a[c] += fv[c];
+    }
+    for (int c = 0; c < 3; ++c) out.dv[c][i] = a[c] * inv_m;
+  }
+}
+
+void tl_kinematics(const Particles& p, const ReferencePairs& rp, const Tensor& F, const Tensor& Fdot, double shift,
+                   Rates& out) {
+  const double inv_m = 1 / p.mass;
+  const PairDamping damp = damping(p);
+  const std::size_t own = rp.offset.size() - 1;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < own; ++k) {
+    const std::size_t i = rp.first + k;
+    double Fi[9], Di[9], Finv[9], l[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    load(F, i, Fi);
+    load(Fdot, i, Di);
+    if (inverse3(Fi, Finv, 1e-12)) mul(Di, Finv, l);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) out.L[3 * a + b][i] = l[3 * b + a];  // (43): L = l^T
+    const double divv = l[0] + l[4] + l[8];
+    double heat = 0;
+    double xi[3];
+    for (int c = 0; c < 3; ++c) xi[c] = p.x[c][i] + shift * p.v[c][i];
+    for (std::size_t q = rp.offset[k]; q < rp.offset[k + 1]; ++q) {
+      const std::size_t j = rp.j[q];
+      double Fj[9], dx[3], dv[3], fv[3];
+      load(F, j, Fj);
+      for (int c = 0; c < 3; ++c) dx[c] = xi[c] - (p.x[c][j] + shift * p.v[c][j]), dv[c] = p.v[c][i] - p.v[c][j];
+      damp(p, rp, i, q, dx, dv, Fi, Fj, fv);
+      heat -= 0.5 * (fv[0] * dv[0] + fv[1] * dv[1] + fv[2] * dv[2]);  // half the work f_ij . (v_j - v_i)
+    }
+    const double P = p.q.empty() ? p.P[i] : p.P[i] + p.q[i];
+    out.drho[i] = -p.rho[i] * divv;
+    out.dE[i] = -P / p.rho[i] * divv + heat * inv_m;
+  }
+}
+
+void tl_store_stretch(const Tensor& F, Particles& p) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = p.first; i < p.last; ++i) {
+    double Fi[9];
+    load(F, i, Fi);
+    p.stretch[i] = smallest_stretch(Fi);
+  }
+}
+
+double tl_max_wave_rate(const Particles& p) {
+  double rate = 0;
+  for (std::size_t i = p.first; i < p.last; ++i) rate = std::max(rate, p.c[i] / p.stretch[i]);
+  return rate;
+}
+
+}  // namespace annsph::sph
