@@ -49,6 +49,9 @@ def main():
     ap.add_argument("--variants", default="velocity_gradient=\"corrected\";velocity_gradient=\"consistent\";"
                     "kernel_normalisation=\"none\";time.cfl=0.1",
                     help="KEY=JSON;... each run once at --variant-spacing")
+    ap.add_argument("--series", action="append", default=[],
+                    help="NAME:KEY=JSON;KEY=JSON: another convergence series at every spacing (e.g. the total-Lagrangian "
+                         "formulation), with its own table and extrapolation")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per run (for a finest spacing run alone)")
     ap.add_argument("--import-csv", dest="import_csv", action="append", default=[],
@@ -88,14 +91,18 @@ def main():
         p = sweep.write_scene(s, d)
         runs.append((p, d))
         index.append((tag, h, d))
-    for h in hs:
-        add("leapfrog", h, [])
+    from reproduce import parse_variant
+    series = [("leapfrog", [])] + [parse_variant(x) for x in a.series]
+    for name, sets in series:
+        for h in hs:
+            add(name, h, sets)
     for v in filter(None, a.variants.split(";")):
         k, _, val = v.partition("=")
         add(k.replace(".", "_") + "_" + str(json.loads(val)), a.variant_spacing, [(k, json.loads(val))])
     results, _ = sweep.run_all(a.sph_taylor, runs, a.jobs, threads=a.threads)
     scene_of = {d: p for p, d in runs}
     # the convergence runs must finish; a variant may stop with sph-taylor's diagnostic (failure.json): that is its result
+    names = [n for n, _ in series]
     rows, stopped, ok = [], [], True
     for tag, h, d in index:
         if d is None:
@@ -104,7 +111,7 @@ def main():
         s = results[d]
         if s is None:
             line = sweep.stopped_line(scene_of[d], d, tag, h)
-            if tag != "leapfrog" and line:
+            if tag not in names and line:
                 stopped.append(line)
             else:
                 ok = False
@@ -120,32 +127,36 @@ def main():
     sweep.write_csv_atomic(rows, os.path.join(a.out, "verify.csv"),
                            "j2 Taylor bar convergence (pipelines/scripts/verify.py); lengths mm; FEM: L %g-%g, R %g-%g"
                            % (FEM_L + FEM_R))
-    conv = sorted([r for r in rows if r["run"] == "leapfrog"], key=lambda r: -r["h_mm"])
+    convs = {n: sorted([r for r in rows if r["run"] == n], key=lambda r: -r["h_mm"]) for n in names}
+    conv = convs["leapfrog"]
     mid = lambda rng: 0.5 * (rng[0] + rng[1])
     rel = lambda y, rng: 0.0 if rng[0] <= y <= rng[1] else (y - (rng[0] if y < rng[0] else rng[1])) / mid(rng)
     md = ["# Verification: the j2 Taylor bar", "",
           "Leapfrog step, CFL %g. FEM (converged, quoted for this benchmark): L %g-%g mm, R %g-%g mm. "
           "err = distance outside the FEM range relative to its middle (0 inside). Goal: within 1 %% in L and 2 %% in R at "
-          "the finest h; extrapolated within 0.5 %% / 1 %%." % ((a.cfl,) + FEM_L + FEM_R), "",
-          "| h mm | particles | L mm | err L | R centre | err | R caliper | err | R area | err | energy error | wall s |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in conv:
-        md.append("| %.2f | %d | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.2g | %.0f |" % (
-            r["h_mm"], r["particles"], r["L_mm"], 100 * rel(r["L_mm"], FEM_L), r["R_centre_mm"], 100 * rel(r["R_centre_mm"], FEM_R),
-            r["R_caliper_mm"], 100 * rel(r["R_caliper_mm"], FEM_R), r["R_area_mm"], 100 * rel(r["R_area_mm"], FEM_R),
-            r["energy_error"], r["wall_s"]))
+          "the finest h; extrapolated within 0.5 %% / 1 %%." % ((a.cfl,) + FEM_L + FEM_R)]
+    for name, sets in series:
+        md += ["", "## %s%s" % (name, " (the scene as it is)" if not sets else ": " + "; ".join(
+            "%s = %s" % (k, json.dumps(v)) for k, v in sets)), "",
+               "| h mm | particles | L mm | err L | R centre | err | R caliper | err | R area | err | energy error | wall s |",
+               "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in convs[name]:
+            md.append("| %.2f | %d | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.2g | %.0f |" % (
+                r["h_mm"], r["particles"], r["L_mm"], 100 * rel(r["L_mm"], FEM_L), r["R_centre_mm"], 100 * rel(r["R_centre_mm"], FEM_R),
+                r["R_caliper_mm"], 100 * rel(r["R_caliper_mm"], FEM_R), r["R_area_mm"], 100 * rel(r["R_area_mm"], FEM_R),
+                r["energy_error"], r["wall_s"]))
+        if len(convs[name]) >= 3:
+            md += ["", "Richardson extrapolation from the three finest spacings (observed order p):", ""]
+            for label, key, rng in (("L", "L_mm", FEM_L), ("R centre", "R_centre_mm", FEM_R), ("R caliper", "R_caliper_mm", FEM_R),
+                                    ("R area", "R_area_mm", FEM_R)):
+                p, y0 = richardson([r["h_mm"] for r in convs[name]], [r[key] for r in convs[name]])
+                md.append("- %s: %s" % (label, "%s: no extrapolation" % y0 if p is None else
+                                        "p = %.2f, h -> 0: %.3f mm (err %+.2f %%)" % (p, y0, 100 * rel(y0, rng))))
     taken = sorted({imported[run_key(t, h)][1] for t, h, d in index if d is None})
     if taken:
         md += ["", "Rows not run here, taken from %s: %s." % (", ".join(taken), ", ".join(
             "%s h = %g mm" % (t, h * 1e3) for t, h, d in index if d is None))]
-    if len(conv) >= 3:
-        md += ["", "Richardson extrapolation from the three finest spacings (observed order p):", ""]
-        for label, key, rng in (("L", "L_mm", FEM_L), ("R centre", "R_centre_mm", FEM_R), ("R caliper", "R_caliper_mm", FEM_R),
-                                ("R area", "R_area_mm", FEM_R)):
-            p, y0 = richardson([r["h_mm"] for r in conv], [r[key] for r in conv])
-            md.append("- %s: %s" % (label, "%s: no extrapolation" % y0 if p is None else
-                                    "p = %.2f, h -> 0: %.3f mm (err %+.2f %%)" % (p, y0, 100 * rel(y0, rng))))
-    var = [r for r in rows if r["run"] != "leapfrog"]
+    var = [r for r in rows if r["run"] not in names]
     if var:
         base = [r for r in conv if abs(r["h_mm"] - a.variant_spacing * 1e3) < 1e-9]
         md += ["", "One treatment changed at h = %g mm:" % (a.variant_spacing * 1e3), "",
@@ -161,12 +172,14 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
-        h = [r["h_mm"] for r in conv]
-        ax1.plot(h, [r["L_mm"] for r in conv], "o-", label="annsph")
+        for sn, style in zip(names, ("o-", "s--", "^:", "d-.")):
+            c = convs[sn]
+            h = [r["h_mm"] for r in c]
+            ax1.plot(h, [r["L_mm"] for r in c], style, label=sn)
+            for name, _ in ESTIMATORS:
+                ax2.plot(h, [r["R_%s_mm" % name] for r in c], style, label="%s %s" % (sn, name))
         ax1.axhspan(*FEM_L, color="gray", alpha=0.3, label="FEM")
         ax1.set_xlabel("h (mm)"); ax1.set_ylabel("final length (mm)"); ax1.legend(fontsize=7)
-        for name, _ in ESTIMATORS:
-            ax2.plot(h, [r["R_%s_mm" % name] for r in conv], "o-", label=name)
         ax2.axhspan(*FEM_R, color="gray", alpha=0.3, label="FEM")
         ax2.set_xlabel("h (mm)"); ax2.set_ylabel("footprint radius (mm)"); ax2.legend(fontsize=7)
         for ax in (ax1, ax2):

@@ -63,6 +63,7 @@ double reference_volume(const Particles& p) { return 0.5 * p.h * p.h * p.h; }  /
 // dX = X_i - X_j, R = |dX|; Fi, Fj the two deformation gradients. Returns the force (N) in fv.
 struct PairDamping {
   double m, h, V0, eps2, fs, alpha, beta, hg;  // fs: the kernel normalisation (34) uses
+  bool on() const { return alpha > 0 || beta > 0 || hg > 0; }
   // pair k of rp, dx and dv at the pass's geometry
   void operator()(const Particles& p, const ReferencePairs& rp, std::size_t i, std::size_t k, const double dx[3],
                   const double dv[3], const double Fi[9], const double Fj[9], double fv[3]) const {
@@ -224,6 +225,7 @@ void tl_forces(const Particles& p, const ReferencePairs& rp, const Tensor& F, co
       for (int c = 0; c < 3; ++c)
         a[c] += f * ((Ti[3 * c] + T[3 * c][j]) * d[0] + (Ti[3 * c + 1] + T[3 * c + 1][j]) * d[1] +
                      (Ti[3 * c + 2] + T[3 * c + 2][j]) * d[2]);
+      if (!damp.on()) continue;
       double Fj[9], dx[3], dv[3], fv[3];
       load(F, j, Fj);
       for (int c = 0; c < 3; ++c) dx[c] = p.x[c][i] - p.x[c][j], dv[c] = p.v[c][i] - p.v[c][j];
@@ -252,7 +254,7 @@ void tl_kinematics(const Particles& p, const ReferencePairs& rp, const Tensor& F
     double heat = 0;
     double xi[3];
     for (int c = 0; c < 3; ++c) xi[c] = p.x[c][i] + shift * p.v[c][i];
-    for (std::size_t q = rp.offset[k]; q < rp.offset[k + 1]; ++q) {
+    for (std::size_t q = rp.offset[k]; damp.on() && q < rp.offset[k + 1]; ++q) {
       const std::size_t j = rp.j[q];
       double Fj[9], dx[3], dv[3], fv[3];
       load(F, j, Fj);

@@ -52,6 +52,21 @@ with tempfile.TemporaryDirectory() as d:
     md = open(os.path.join(d, "out4", "verify.md")).read() if os.path.exists(os.path.join(d, "out4", "verify.md")) else ""
     check("a variant stopped with a diagnostic: exit 0 and named with its step", r.returncode == 0 and
           "`time_cfl_0.1` at h = 0.4 mm stopped at step 1240: energy budget" in md)
+    # a second series (--series): its rows get their own table and extrapolation
+    with open(src, "a") as f:
+        for h in (0.8, 0.4, 0.2):
+            f.write("tl,%g,2000,%r,rod at rest,-0.01,20,%r,%r,%r\n" % (h, 21.45 + 0.2 * h * h, 7.2 - 0.3 * h, 7.2 - 0.3 * h,
+                                                                       7.2 - 0.3 * h))
+    r = subprocess.run([sys.executable, VERIFY, "--template", TEMPLATE, "--sph-taylor", "/bin/false", "--out",
+                        os.path.join(d, "out5"), "--spacings", "8e-4,4e-4,2e-4", "--variants", "", "--import-csv", src,
+                        "--series", 'tl:formulation="total_lagrangian";artificial_viscosity.alpha=0'], capture_output=True, text=True)
+    md = open(os.path.join(d, "out5", "verify.md")).read() if r.returncode == 0 else ""
+    check("a series is imported and exits 0 (%s)" % r.stderr.strip()[-200:], r.returncode == 0)
+    check("the series has its heading with its keys",
+          '## tl: formulation = "total_lagrangian"; artificial_viscosity.alpha = 0' in md)
+    tl = md.split("## tl")[-1]
+    check("the series' own table and extrapolation", "| 0.20 | 2000 |" in tl and "L: p = 2.00, h -> 0: 21.450 mm" in tl
+          and "R centre: p = 1.00, h -> 0: 7.200 mm" in tl and "| 0.20 | 1000 |" not in tl)
     bad = os.path.join(d, "bad.csv")
     with open(bad, "w") as f:
         f.write(HEAD + "leapfrog,0.4,many,21.9,rod at rest,-0.005,10,7,7,7\n")
