@@ -218,13 +218,19 @@ VERIFY_SPACINGS ?= 8e-4,5.7e-4,4e-4,2.8e-4
 VERIFY_IMPORT ?=
 VERIFY_JOBS ?= $(NPROC)
 VERIFY_THREADS ?= 1
+# further convergence series (NAME:KEY=JSON;...) and their spacings: the total-Lagrangian sums (docs/model.md §6.10),
+# without the pair viscosity, with a little hourglass control; about 10x the steps of the default (the step follows
+# the face's compression), so the finest spacing is 0.4 mm (~40 min alone)
+VERIFY_SERIES ?= total_lagrangian:formulation="total_lagrangian";hourglass_control=0.01;artificial_viscosity.alpha=0;artificial_viscosity.beta=0
+VERIFY_SERIES_SPACINGS ?= 8e-4,5.7e-4,4e-4
 verify: $(RUN)/verify/verify.md
 $(RUN)/verify/verify.md: $(BIN)/sph-taylor $(ROOT)/solver/scenes/j2_copper_227.json $(ROOT)/pipelines/scripts/verify.py
 	@mkdir -p $(@D)
 	@echo "== verify: j2 bar at h = $(VERIFY_SPACINGS) m (log: $(@D)/verify.log)"
 	@$(PYTHON) $(ROOT)/pipelines/scripts/verify.py --template $(ROOT)/solver/scenes/j2_copper_227.json \
 	  --sph-taylor $(BIN)/sph-taylor --out $(@D) --spacings $(VERIFY_SPACINGS) --jobs $(VERIFY_JOBS) --threads $(VERIFY_THREADS) \
-	  $(foreach f,$(VERIFY_IMPORT),--import-csv $(f)) 2>&1 | tee $(@D)/verify.log; \
+	  $(foreach f,$(VERIFY_IMPORT),--import-csv $(f)) $(foreach v,$(VERIFY_SERIES),--series '$(v)') \
+	  --series-spacings $(VERIFY_SERIES_SPACINGS) 2>&1 | tee $(@D)/verify.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== verify FAILED: see $(@D)/verify.log"; exit 1; }
 
 # Why the j2 bar's footprint radius does not converge: the bar under variants of the artificial viscosity (pair

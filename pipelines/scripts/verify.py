@@ -52,6 +52,8 @@ def main():
     ap.add_argument("--series", action="append", default=[],
                     help="NAME:KEY=JSON;KEY=JSON: another convergence series at every spacing (e.g. the total-Lagrangian "
                          "formulation), with its own table and extrapolation")
+    ap.add_argument("--series-spacings", dest="series_spacings", default="",
+                    help="the spacings (m) of the --series runs (default: --spacings)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per run (for a finest spacing run alone)")
     ap.add_argument("--import-csv", dest="import_csv", action="append", default=[],
@@ -93,8 +95,9 @@ def main():
         index.append((tag, h, d))
     from reproduce import parse_variant
     series = [("leapfrog", [])] + [parse_variant(x) for x in a.series]
+    series_hs = [float(x) for x in a.series_spacings.split(",") if x] or hs
     for name, sets in series:
-        for h in hs:
+        for h in (series_hs if sets else hs):
             add(name, h, sets)
     for v in filter(None, a.variants.split(";")):
         k, _, val = v.partition("=")

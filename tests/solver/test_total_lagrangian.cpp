@@ -194,3 +194,24 @@ TEST(TotalLagrangian, PairForcesCancelTheirPowerIsTheStressPowerAndTheDampingHea
     ASSERT_EQ(b.r.dE[i], two.dE[i]);
   }
 }
+
+TEST(TotalLagrangian, TheStepFollowsTheSmallestPrincipalStretch) {
+  Particles p;
+  p.resize(3);
+  const double c = std::cos(0.4), s = std::sin(0.4), c2 = std::cos(1.1), s2 = std::sin(1.1);
+  const double Q1[9] = {c, -s, 0, s, c, 0, 0, 0, 1}, Q2[9] = {1, 0, 0, 0, c2, -s2, 0, s2, c2};
+  const double stretches[3][3] = {{2.0, 0.5, 1.2}, {0.3, 0.3, 3.0}, {1, 1, 1}};  // F = Q1 diag Q2
+  Tensor F;
+  for (auto& f : F) f.assign(3, 0.0);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int k = 0; k < 3; ++k) F[3 * a + b][i] += Q1[3 * a + k] * stretches[i][k] * Q2[3 * k + b];
+  p.stretch.assign(3, 1.0);
+  for (std::size_t i = 0; i < 3; ++i) p.c[i] = 4000;
+  tl_store_stretch(F, p);
+  EXPECT_NEAR(p.stretch[0], 0.5, 1e-12);
+  EXPECT_NEAR(p.stretch[1], 0.3, 1e-7);  // a double eigenvalue: the closed form's acos loses half the digits
+  EXPECT_NEAR(p.stretch[2], 1.0, 1e-12);
+  EXPECT_NEAR(tl_max_wave_rate(p), 4000 / 0.3, 1e-2);
+}
