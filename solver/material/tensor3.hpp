@@ -19,6 +19,21 @@ inline void matmul(const Real* a, const Real* b, Real* c) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
 }
+inline double determinant(const double* a) {
+  return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
+}
+// a^-1 by cofactors times `scale` (-1 gives -a^-1 in the same roundings); false, and inv untouched, where |det a| <= tiny
+inline bool inverse(const double* a, double* inv, double tiny, double scale = 1) {
+  const double det = determinant(a);
+  if (!(std::fabs(det) > tiny)) return false;
+  const double s = scale / det;
+  inv[0] = s * (a[4] * a[8] - a[5] * a[7]), inv[1] = s * (a[2] * a[7] - a[1] * a[8]);
+  inv[2] = s * (a[1] * a[5] - a[2] * a[4]), inv[3] = s * (a[5] * a[6] - a[3] * a[8]);
+  inv[4] = s * (a[0] * a[8] - a[2] * a[6]), inv[5] = s * (a[2] * a[3] - a[0] * a[5]);
+  inv[6] = s * (a[3] * a[7] - a[4] * a[6]), inv[7] = s * (a[1] * a[6] - a[0] * a[7]);
+  inv[8] = s * (a[0] * a[4] - a[1] * a[3]);
+  return true;
+}
 // von Mises equivalent stress of a deviator (model.md eq. (39))
 inline double von_mises(const double* S) { return std::sqrt(1.5 * ddot(S, S)); }
 // von Mises equivalent plastic strain (model.md eq. (40))

@@ -4,36 +4,18 @@
 #include <cmath>
 #include <cstdint>
 
+#include "../material/tensor3.hpp"
 #include "kernel.hpp"
 
 namespace annsph::sph {
 namespace {
 
-inline double det3(const double a[9]) {
-  return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
-}
-
-// a^-1; false where |det a| <= tiny
-inline bool inverse3(const double a[9], double inv[9], double tiny) {
-  const double det = det3(a);
-  if (!(std::fabs(det) > tiny)) return false;
-  const double s = 1 / det;
-  inv[0] = s * (a[4] * a[8] - a[5] * a[7]), inv[1] = s * (a[2] * a[7] - a[1] * a[8]);
-  inv[2] = s * (a[1] * a[5] - a[2] * a[4]), inv[3] = s * (a[5] * a[6] - a[3] * a[8]);
-  inv[4] = s * (a[0] * a[8] - a[2] * a[6]), inv[5] = s * (a[2] * a[3] - a[0] * a[5]);
-  inv[6] = s * (a[3] * a[7] - a[4] * a[6]), inv[7] = s * (a[1] * a[6] - a[0] * a[7]);
-  inv[8] = s * (a[0] * a[4] - a[1] * a[3]);
-  return true;
-}
+using material::determinant;
+using material::inverse;
+using material::matmul;
 
 inline void load(const Tensor& t, std::size_t i, double a[9]) {
   for (int k = 0; k < 9; ++k) a[k] = t[k][i];
-}
-
-// a b, row-major
-inline void mul(const double a[9], const double b[9], double c[9]) {
-  for (int r = 0; r < 3; ++r)
-    for (int s = 0; s < 3; ++s) c[3 * r + s] = a[3 * r] * b[s] + a[3 * r + 1] * b[3 + s] + a[3 * r + 2] * b[6 + s];
 }
 
 // the smallest singular value of F: the square root of C = F^T F's smallest eigenvalue (closed form for a symmetric
@@ -50,7 +32,7 @@ double smallest_stretch(const double F[9]) {
     const double pp = std::sqrt(p2 / 6);
     double B[9];
     for (int k = 0; k < 9; ++k) B[k] = (C[k] - (k % 4 == 0 ? q : 0.0)) / pp;
-    const double r = std::clamp(det3(B) / 2, -1.0, 1.0);
+    const double r = std::clamp(determinant(B) / 2, -1.0, 1.0);
     const double phi = std::acos(r) / 3;
     lambda = q + 2 * pp * std::cos(phi + 2 * kPi / 3);  // the smallest of the three
   }
@@ -147,7 +129,7 @@ ReferencePairs reference_pairs(const Particles& p, const NeighbourList& nl, cons
         for (int b = 0; b < 3; ++b) M[3 * a + b] -= d[a] * d[b] * f;  // X_ba (x) X_ab f
     }
     double Mi[9], S[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    if (inverse3(M, Mi, 1e-6))
+    if (inverse(M, Mi, 1e-6))
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) S[3 * a + b] = Mi[3 * b + a];
     for (int c = 0; c < 9; ++c) rp.shape[c][i] = S[c];
@@ -196,13 +178,13 @@ void tl_stress(const Particles& p, const Tensor& F, const ReferencePairs& rp, bo
     const double P = q ? p.P[i] + p.q[i] : p.P[i];
     for (int k = 0; k < 9; ++k) sig[k] = (deviatoric ? p.S[k][i] : 0.0) - (k % 4 == 0 ? P : 0.0);
     double out[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    if (inverse3(Fi, Finv, 1e-12)) {
+    if (inverse(Fi, Finv, 1e-12)) {
       const double J = p.mass / (V0 * p.rho[i]);
       double FinvT[9], a[9];
       for (int k = 0; k < 3; ++k)
         for (int l = 0; l < 3; ++l) FinvT[3 * k + l] = J * Finv[3 * l + k];
-      mul(sig, FinvT, a);
-      mul(a, S, out);
+      matmul(sig, FinvT, a);
+      matmul(a, S, out);
     }
     for (int k = 0; k < 9; ++k) T[k][i] = out[k];
   }
@@ -247,7 +229,7 @@ void tl_kinematics(const Particles& p, const ReferencePairs& rp, const Tensor& F
     double Fi[9], Di[9], Finv[9], l[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     load(F, i, Fi);
     load(Fdot, i, Di);
-    if (inverse3(Fi, Finv, 1e-12)) mul(Di, Finv, l);
+    if (inverse(Fi, Finv, 1e-12)) matmul(Di, Finv, l);
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) out.L[3 * a + b][i] = l[3 * b + a];  // (43): L = l^T
     const double divv = l[0] + l[4] + l[8];

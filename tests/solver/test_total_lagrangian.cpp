@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "material/tensor3.hpp"
 #include "sph/kernel_normalisation.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/rod_geometry.hpp"
@@ -52,13 +53,8 @@ TEST(TotalLagrangian, DeformationGradientOfALinearMotionIsExactAtEveryParticle) 
   b.r.tl_F = {}, b.r.tl_Fdot = {};
   tl_deformation(b.p, b.rp, 0.0, b.r.tl_F, &b.r.tl_Fdot);
   // l = B A^-1 (dv_a/dx_b); our L is its transpose
-  const double det = kA[0] * (kA[4] * kA[8] - kA[5] * kA[7]) - kA[1] * (kA[3] * kA[8] - kA[5] * kA[6]) +
-                     kA[2] * (kA[3] * kA[7] - kA[4] * kA[6]);
-  const double Ai[9] = {(kA[4] * kA[8] - kA[5] * kA[7]) / det, (kA[2] * kA[7] - kA[1] * kA[8]) / det,
-                        (kA[1] * kA[5] - kA[2] * kA[4]) / det, (kA[5] * kA[6] - kA[3] * kA[8]) / det,
-                        (kA[0] * kA[8] - kA[2] * kA[6]) / det, (kA[2] * kA[3] - kA[0] * kA[5]) / det,
-                        (kA[3] * kA[7] - kA[4] * kA[6]) / det, (kA[1] * kA[6] - kA[0] * kA[7]) / det,
-                        (kA[0] * kA[4] - kA[1] * kA[3]) / det};
+  double Ai[9];
+  ASSERT_TRUE(annsph::material::inverse(kA, Ai, 1e-12));
   double l[9];
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < 3; ++c) l[3 * a + c] = kB[3 * a] * Ai[c] + kB[3 * a + 1] * Ai[3 + c] + kB[3 * a + 2] * Ai[6 + c];
@@ -144,13 +140,8 @@ TEST(TotalLagrangian, PairForcesCancelTheirPowerIsTheStressPowerAndTheDampingHea
       double Mi[9], P1[9];
       for (int k = 0; k < 3; ++k)  // M^-T's inverse, transposed back: P1 = T M^T
         for (int l = 0; l < 3; ++l) Mi[3 * k + l] = b.rp.shape[3 * k + l][i];
-      const double det = Mi[0] * (Mi[4] * Mi[8] - Mi[5] * Mi[7]) - Mi[1] * (Mi[3] * Mi[8] - Mi[5] * Mi[6]) +
-                         Mi[2] * (Mi[3] * Mi[7] - Mi[4] * Mi[6]);
-      const double inv[9] = {(Mi[4] * Mi[8] - Mi[5] * Mi[7]) / det, (Mi[2] * Mi[7] - Mi[1] * Mi[8]) / det,
-                             (Mi[1] * Mi[5] - Mi[2] * Mi[4]) / det, (Mi[5] * Mi[6] - Mi[3] * Mi[8]) / det,
-                             (Mi[0] * Mi[8] - Mi[2] * Mi[6]) / det, (Mi[2] * Mi[3] - Mi[0] * Mi[5]) / det,
-                             (Mi[3] * Mi[7] - Mi[4] * Mi[6]) / det, (Mi[1] * Mi[6] - Mi[0] * Mi[7]) / det,
-                             (Mi[0] * Mi[4] - Mi[1] * Mi[3]) / det};
+      double inv[9];
+      annsph::material::inverse(Mi, inv, 0.0);
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) {
           P1[3 * a + c] = 0;
