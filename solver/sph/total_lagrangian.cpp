@@ -84,13 +84,6 @@ PairDamping damping(const Particles& p) {
 
 }  // namespace
 
-std::size_t ReferencePairs::bytes() const {
-  std::size_t b = offset.capacity() * sizeof(std::size_t) + j.capacity() * sizeof(std::uint32_t);
-  for (const auto* v : {&dX[0], &dX[1], &dX[2], &R, &f, &W, &g[0], &g[1], &g[2]}) b += v->capacity() * sizeof(double);
-  for (const auto& c : shape) b += c.capacity() * sizeof(double);
-  return b;
-}
-
 ReferencePairs reference_pairs(const Particles& p, const NeighbourList& nl, const Vec3Field& X) {
   ReferencePairs rp;
   rp.first = p.first;
@@ -99,21 +92,14 @@ ReferencePairs reference_pairs(const Particles& p, const NeighbourList& nl, cons
   rp.offset.assign(own + 1, 0);
   for (std::size_t k = 0; k < own; ++k) {  // the pairs, in list order
     const std::size_t i = p.first + k;
-    const NeighbourList::Windows ws = nl.windows_of(i);
-    for (const std::uint32_t* w = ws.begin; w != ws.end; ++w) {
-      const std::uint32_t j0 = NeighbourList::window_first(*w);
-      const unsigned mask = NeighbourList::window_mask(*w);
-      for (int l = 0; l < NeighbourList::kWindow; ++l) {
-        if (!((mask >> l) & 1u)) continue;
-        const std::uint32_t j = j0 + l;
-        const double d[3] = {X[0][i] - X[0][j], X[1][i] - X[1][j], X[2][i] - X[2][j]};
-        const double R2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (!(R2 < rmax2)) continue;
-        const double R = std::sqrt(R2);
-        rp.j.push_back(j);
-        for (int c = 0; c < 3; ++c) rp.dX[c].push_back(d[c]);
-        rp.R.push_back(R), rp.f.push_back(fp * kernel_f_shape(R / h)), rp.W.push_back(kernel_W(R, h));
-      }
+    for (const std::uint32_t j : nl.neighbours(i)) {
+      const double d[3] = {X[0][i] - X[0][j], X[1][i] - X[1][j], X[2][i] - X[2][j]};
+      const double R2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (!(R2 < rmax2)) continue;
+      const double R = std::sqrt(R2);
+      rp.j.push_back(j);
+      for (int c = 0; c < 3; ++c) rp.dX[c].push_back(d[c]);
+      rp.R.push_back(R), rp.f.push_back(fp * kernel_f_shape(R / h)), rp.W.push_back(kernel_W(R, h));
     }
     rp.offset[k + 1] = rp.j.size();
   }

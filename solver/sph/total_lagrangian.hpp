@@ -15,8 +15,8 @@
 // current x_ab, v_ab with the reference kernel's gradient magnitude; it and the hourglass force heat the pair's
 // particles by half the work they do each.
 //
-// Every function works on the particles this rank owns; the ones that read a neighbour's M, F or T need them on the
-// halo too (the caller exchanges them). Sums run in each particle's list order, so results do not depend on the
+// Every function works on the particles this rank owns; the ones that read a neighbour's F or T need them on the halo
+// too (the caller exchanges them). Sums run in each particle's list order, so results do not depend on the
 // thread or rank count.
 #include <cstdint>
 #include <vector>
@@ -38,7 +38,6 @@ struct ReferencePairs {
   std::vector<double> W;               // 1/m^3, W(|X_ab|) of (28)
   std::vector<double> g[3];            // 1, V0 M_a^-T g_ab: the corrected gradient of (42)
   Tensor shape;                        // M_a^-T (row-major), the identity where M is near singular
-  std::size_t bytes() const;
 };
 ReferencePairs reference_pairs(const Particles& p, const NeighbourList& nl, const Vec3Field& X);
 
