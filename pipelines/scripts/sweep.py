@@ -1,18 +1,23 @@
 #!/usr/bin/python3
 """Runs many sph-taylor scenes side by side (a pool of JOBS single-threaded runs) and skips the
 ones already done: a run counts as done when its summary.json (or failure.json, for a run that
-stopped with a diagnostic) records the same scene.
+stopped with a diagnostic) records the same scene, output keys aside (they do not change the result).
+A run that was stopped part-way continues from its checkpoint.h5 when that is newer than its scene.json
+(write_scene rewrites the scene only when it changes, so an older checkpoint belongs to another scene).
 Used by solver_study.py and calibrate.py; a failed run is reported with its command and log and
 makes the sweep fail after the others have finished (their results are kept)."""
 import csv, json, os, subprocess
 from concurrent.futures import ThreadPoolExecutor
 
+def without_output(scene):
+    return {k: v for k, v in scene.items() if k != "output"}
+
 def done(scene_path, out_dir):
-    """True if the run finished, or stopped with a diagnostic, for this very scene."""
+    """True if the run finished, or stopped with a diagnostic, for this very scene (output keys aside)."""
     for name in ("summary.json", "failure.json"):
         p = os.path.join(out_dir, name)
         try:
-            if os.path.exists(p) and json.load(open(p))["scene"] == json.load(open(scene_path)):
+            if os.path.exists(p) and without_output(json.load(open(p))["scene"]) == without_output(json.load(open(scene_path))):
                 return True
         except (ValueError, KeyError):
             pass
@@ -30,8 +35,11 @@ def run_all(sph_taylor, runs, jobs, threads=1, quiet=False):
         s, o = so
         os.makedirs(o, exist_ok=True)
         log = os.path.join(o, "run.log")
-        with open(log, "w") as f:
-            rc = subprocess.call([sph_taylor, "--scene", s, "--out", o], stdout=f, stderr=subprocess.STDOUT, env=env)
+        cmd = [sph_taylor, "--scene", s, "--out", o]
+        ck = os.path.join(o, "checkpoint.h5")
+        resume = os.path.exists(ck) and os.path.getmtime(ck) > os.path.getmtime(s)
+        with open(log, "a" if resume else "w") as f:
+            rc = subprocess.call(cmd + (["--restart"] if resume else []), stdout=f, stderr=subprocess.STDOUT, env=env)
         if rc != 0 or not os.path.exists(os.path.join(o, "summary.json")):
             tail = open(log).read().splitlines()[-3:]
             print("sweep: FAILED (exit %d): %s --scene %s --out %s; log %s\n  %s" % (rc, sph_taylor, s, o, log, "\n  ".join(tail)),

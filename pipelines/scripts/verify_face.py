@@ -102,7 +102,7 @@ def main():
             sweep.set_key(s, "time.cfl", a.cfl)
             for k, v in sets:
                 sweep.set_key(s, k, v)
-            s["output"] = {"timeseries_every_steps": 100, "snapshot_every_s": 0, "checkpoint_every_s": 0, "progress_every_s": 600}
+            s["output"] = {"timeseries_every_steps": 100, "snapshot_every_s": 0, "checkpoint_every_s": 10e-6, "progress_every_s": 600}
             d = os.path.join(a.out, name, "h%g" % h)
             runs.append((sweep.write_scene(s, d), d))
             index.append((name, sets, h))

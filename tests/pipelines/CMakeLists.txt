@@ -65,3 +65,7 @@ add_test(NAME pipelines_shot_seeds_repeated_refused
   COMMAND make -n -C ${CMAKE_SOURCE_DIR}/pipelines RUN=${CMAKE_BINARY_DIR}/shot-seeds-dry BIN=${CMAKE_BINARY_DIR}/bin SHOT_SEEDS=1,2,1 shots)
 set_tests_properties(pipelines_shot_seeds_repeated_refused PROPERTIES LABELS pipelines
   PASS_REGULAR_EXPRESSION "SHOT_SEEDS=1,2,1: expected distinct comma-separated positive integers")
+
+# sweep.py: done whatever the output keys; a stopped run continues from its own checkpoint, not another scene's.
+add_test(NAME pipelines_sweep_resume COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_resume.py)
+set_tests_properties(pipelines_sweep_resume PROPERTIES LABELS pipelines)

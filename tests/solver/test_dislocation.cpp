@@ -131,6 +131,52 @@ TEST(DislocationModel, StableWhenTheStepIsFarLongerThanRelaxation) {
   EXPECT_NEAR(big, small, 0.1 * small);
 }
 
+TEST(DislocationModel, PlasticWorkConvergesToTheElasticEnergyItReleases) {
+  // held at a fixed strain beyond yield the point relaxes: the work it reports as heat and stored energy must
+  // approach the drop of the elastic energy G |e - w|^2, at second order in the sub-step size
+  auto relax = [](double fraction) {
+    DislocationParams prm;
+    prm.substep_fraction = fraction;
+    MaterialPoint p;
+    p.rho = 8930, p.T = 300, p.G = shear_modulus(140e9, prm.poisson);
+    double Q[9];
+    random_rotation(5, 0, Q);
+    const auto& s = fcc_slip_systems();
+    for (int d = 0; d < kSlipSystems; ++d) {
+      p.rhoD[d] = 1e12, p.rhoI[d] = prm.rhoI0;
+      double QM[9], Qt[9];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
+      matmul(Q, s.M0[d].data(), QM);
+      matmul(QM, Qt, p.M[d]);
+    }
+    const double eps = 0.03;
+    const double e[9] = {eps / 2, 0, 0, 0, eps / 2, 0, 0, 0, -eps};
+    for (int k = 0; k < 9; ++k) p.e0[k] = p.e[k] = e[k];
+    auto elastic = [&] {
+      double a = 0;
+      for (int k = 0; k < 9; ++k) a += (p.e[k] - p.w[k]) * (p.e[k] - p.w[k]);
+      return p.G * a;
+    };
+    const double before = elastic();
+    double work = 0, substeps = 0;
+    for (int step = 0; step < 20; ++step) {
+      const PlasticResult r = advance_plasticity(prm, 1e-8, p);
+      work += r.work, substeps += r.substeps;
+    }
+    const double released = before - elastic();
+    EXPECT_GT(released, 0.5 * before);  // it relaxed
+    EXPECT_GT(substeps, 100);           // by the sub-steps, not by one step
+    return std::pair{(work - released) / released, substeps};
+  };
+  const auto [coarse, n_coarse] = relax(0.05);
+  const auto [fine, n_fine] = relax(0.005);
+  std::printf("[ measured ] relaxation at fixed strain: work - released = %.2e / %.2e of it (%.0f / %.0f sub-steps)\n", coarse,
+              fine, n_coarse, n_fine);
+  EXPECT_LT(std::fabs(coarse), 2e-3);
+  EXPECT_LT(std::fabs(fine), 0.03 * std::fabs(coarse));  // ten times finer: second order
+}
+
 namespace {
 // Four material points that need very different sub-stepping: at rest, elastic, flowing, and
 // flowing fast at a high mobile density.

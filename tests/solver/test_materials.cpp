@@ -45,6 +45,18 @@ TEST(Objectivity, RigidRotationRotatesStrainWithoutChangingIt) {
   EXPECT_NEAR(trace(uu), trace(u0), 1e-12);
 }
 
+TEST(J2, ReturnWorkIsTheFlowStressTimesThePlasticStrain) {
+  // the plastic flow happens on the yield surface: its work is the returned (flow) stress times the plastic strain
+  // increment, not the trial stress, an artefact of the split that would count the step's elastic loading as heat
+  J2Params prm;
+  const double e[9] = {-0.004, 0.002, 0, 0.002, -0.002, 0.001, 0, 0.001, 0.006};
+  double w[9] = {0}, ep = 0, S[9];
+  const double work = j2_radial_return(prm, e, w, ep, S);
+  ASSERT_GT(ep, 0);
+  EXPECT_NEAR(von_mises(S), prm.yield + prm.hardening * ep, 1e-9 * prm.yield);
+  EXPECT_NEAR(work, von_mises(S) * ep, 1e-12 * work);
+}
+
 TEST(J2, UniaxialStrainFollowsTheAnalyticElasticPlasticPath) {
   J2Params prm;
   prm.yield = 0.4e9;

@@ -239,27 +239,42 @@ TEST(Simulation, TheUnloadedLengthIsTheFreeRodsMeanAndAnElasticRodsInitialLength
   EXPECT_GT(b.summary["final_length_mm"].get<double>(), a.summary["final_length_mm"].get<double>()) << a.end_reason;
 }
 
-// The budget kinetic + internal + elastic + stored + anvil loss stays at its initial value: every
-// joule the viscosity, the plasticity or the anvil takes is accounted for.
+// The budget kinetic + internal + elastic + stored + anvil loss stays at its initial value up to the step's
+// error: every joule the viscosity, the plasticity or the anvil takes is accounted for. The leapfrog's error is
+// first order in the step (its stress lags the mid-step velocity), so it must fall with the CFL number.
 TEST(Simulation, EnergyBudgetOfAPlasticShotCloses) {
-  for (const auto& [integrator, gradient] : {std::pair{"symplectic", "article"}, std::pair{"leapfrog", "article"},
-                                            std::pair{"leapfrog", "consistent"}}) {
-    SCOPED_TRACE(std::string(integrator) + " " + gradient);
+  struct Case {
+    const char* integrator;
+    const char* gradient;
+    double cfl;
+  };
+  double last = 0;
+  for (const auto& c : {Case{"symplectic", "article", 0.05}, Case{"leapfrog", "article", 0.3}, Case{"leapfrog", "article", 0.1},
+                        Case{"leapfrog", "consistent", 0.3}, Case{"leapfrog", "consistent", 0.1}}) {
+    SCOPED_TRACE(std::string(c.integrator) + " " + c.gradient + " CFL " + std::to_string(c.cfl));
     auto j = small_scene("dislocation", 150);
-    j["time"]["integrator"] = integrator;
-    j["time"]["cfl"] = std::string(integrator) == "leapfrog" ? 0.3 : 0.05;
-    j["velocity_gradient"] = gradient;
+    j["time"]["integrator"] = c.integrator;
+    j["time"]["cfl"] = c.cfl;
+    j["velocity_gradient"] = c.gradient;
     run::Simulation sim(make(j));
     while (sim.time() < 15e-6) ASSERT_FALSE(sim.step().has_value());
     const auto b = sim.energy_budget();
     const double err = (b.total() - sim.initial_energy()) / sim.initial_kinetic();
-    std::printf("[ measured ] %s %s: KE %.3f, heat %.3f, elastic %.3f, stored %.3f, anvil %.3f of KE0; error %.2e\n", integrator, gradient,
-                b.kinetic / sim.initial_kinetic(), (b.internal - sim.initial_energy() + sim.initial_kinetic()) / sim.initial_kinetic(),
+    std::printf("[ measured ] %s %s CFL %.2f: KE %.3f, heat %.3f, elastic %.3f, stored %.3f, anvil %.3f of KE0; error %.2e\n",
+                c.integrator, c.gradient, c.cfl, b.kinetic / sim.initial_kinetic(),
+                (b.internal - sim.initial_energy() + sim.initial_kinetic()) / sim.initial_kinetic(),
                 b.elastic / sim.initial_kinetic(), b.stored / sim.initial_kinetic(), b.anvil_loss / sim.initial_kinetic(), err);
     EXPECT_LT(b.kinetic, 0.5 * sim.initial_kinetic());  // the plasticity did work
     EXPECT_GT(b.stored, 0.0);
-    // the symplectic Euler advances the stress with the old velocity: a few per cent of error
-    EXPECT_LT(std::fabs(err), std::string(integrator) == "leapfrog" ? 0.03 : 0.08);
+    if (std::string(c.integrator) == "symplectic") {
+      EXPECT_LT(std::fabs(err), 0.08);  // the symplectic Euler advances the stress with the old velocity
+    } else if (c.cfl > 0.2) {
+      EXPECT_LT(std::fabs(err), 0.08);
+      last = err;
+    } else {
+      EXPECT_LT(std::fabs(err), 0.6 * std::fabs(last)) << "first order in the step";
+      EXPECT_LT(std::fabs(err), 0.025);
+    }
   }
 }
 

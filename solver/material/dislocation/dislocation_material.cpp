@@ -61,11 +61,16 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
     const auto ld = [&](const sph::Field& f) { return load(f, i, n); };
     RealV u[9], w[9], Li[9], Q[9];
     for (int k = 0; k < 9; ++k) u[k] = ld(p.u[k]), w[k] = ld(p.w[k]), Li[k] = ld(L[k]), Q[k] = ld(Q_[k]);
-    {
-      const RealV tr0 = (u[0] + u[4] + u[8]) / 3;
-      for (int k = 0; k < 9; ++k) mp.e0[k] = k % 4 == 0 ? u[k] - tr0 : u[k];
-    }
     corotate_strains(u, w, Li, dt);
+    {
+      // the step's strain path starts from the start strain in the rotated frame, the frame w is now in:
+      // u less this step's stretch increment dt D
+      RealV u0[9];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) u0[3 * a + c] = u[3 * a + c] - dt * 0.5 * (Li[3 * a + c] + Li[3 * c + a]);
+      const RealV tr0 = (u0[0] + u0[4] + u0[8]) / 3;
+      for (int k = 0; k < 9; ++k) mp.e0[k] = k % 4 == 0 ? u0[k] - tr0 : u0[k];
+    }
     rotate_orientation(Li, dt, Q);
     for (int k = 0; k < 9; ++k) store(Q_[k], i, n, Q[k]), store(p.u[k], i, n, u[k]);
     mp.rho = ld(p.rho);

@@ -24,74 +24,130 @@ void stress_deviator(const MaterialPointT<Real>& p, Real* S) {
   for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (p.e[k] - p.w[k]);
 }
 
+namespace {
+template <class Real>
+struct Rates {
+  Real S[9] = {};  // the stress deviator they were evaluated at
+  Real wdot[9] = {}, dD[kSlipSystems] = {}, dI[kSlipSystems] = {};
+};
+
+template <class Real>
+Real slip_threshold(const DislocationParams& prm, const Real& G, const Real& b, const Real* rhoI) {
+  using std::sqrt, simd::sqrt;
+  Real total = rhoI[0];
+  for (int d = 1; d < kSlipSystems; ++d) total += rhoI[d];
+  return 0.5 * b * (prm.Ys0 + prm.A_I * G * b * sqrt(total));  // (15), (18), (19)
+}
+
+// (10), (14)-(17), (20)-(24) at the strain e, plastic strain w and densities rD, rI
+template <class Real>
+Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>& p, const Real& b, const Real& ct,
+                       const Real& B, const Real* e, const Real* w, const Real* rD, const Real* rI) {
+  using std::copysign, std::fabs, std::sqrt;
+  using simd::copysign, simd::fabs, simd::sqrt;
+  Rates<Real> r;
+  Real* S = r.S;
+  for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (e[k] - w[k]);
+  const Real threshold = slip_threshold(prm, p.G, b, rI);
+  for (int d = 0; d < kSlipSystems; ++d) {
+    const Real F = b * ddot(p.M[d], S);  // (17)
+    const Real Feff = select(fabs(F) > threshold, F - copysign(threshold, F), Real(0));  // (15)
+    const Real V = ct * dislocation_velocity_ratio(Real(Feff / (ct * B)));               // (14)
+    const Real bDV = b * rD[d] * V;
+    for (int k = 0; k < 9; ++k) r.wdot[k] += bDV * p.M[d][k];  // (10)
+    const Real Fmult = prm.multiplication_effective_force ? Feff : F;
+    const Real QD = prm.k_D * b * rD[d] * fabs(Fmult * V);  // (22): F and V share a sign
+    const Real QI = select(rD[d] > prm.rho_free, prm.V_I * (rD[d] - prm.rho_free) * sqrt(rI[d]), Real(0));  // (23)
+    const Real QA = 2 * prm.k_A * b * fabs(V) * rD[d] * rD[d];  // (24)
+    const Real QAI = prm.k_A * b * fabs(V) * rD[d] * rI[d];     // (24)
+    r.dD[d] = QD - QI - QA - QAI - rD[d] * p.divv;              // (20)
+    r.dI[d] = QI - QAI - rI[d] * p.divv;                        // (21)
+  }
+  return r;
+}
+
+// true where no slip system reaches the threshold at the strain e
+template <class Real>
+Mask<Real> below_threshold(const DislocationParams& prm, const MaterialPointT<Real>& p, const Real& b, const Real* e) {
+  using std::fabs, simd::fabs;
+  Real S[9];
+  for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (e[k] - p.w[k]);
+  const Real threshold = slip_threshold(prm, p.G, b, p.rhoI);
+  Mask<Real> below(true);
+  for (int d = 0; d < kSlipSystems; ++d) below = below && !(fabs(b * ddot(p.M[d], S)) > threshold);
+  return below;
+}
+}  // namespace
+
 template <class Real>
 PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt, MaterialPointT<Real>& p) {
-  using std::copysign, std::fabs, std::max, std::min, std::sqrt;
-  using simd::copysign, simd::fabs, simd::max, simd::min, simd::sqrt;
+  using std::fabs, std::max, std::min, std::sqrt;
+  using simd::fabs, simd::max, simd::min, simd::sqrt;
   PlasticResultT<Real> res;
   const Real b = burgers_vector(p.rho, prm.atom_mass);
   const Real ct = sqrt(p.G / p.rho);
   const Real B = prm.B0 + prm.B1 * p.T;
+  const double f = prm.substep_fraction;
   Real t = 0;
   Real e_end[9];
   for (int k = 0; k < 9; ++k) e_end[k] = p.e[k];
-  // total strain grows linearly over the step; each sub-step sees the strain at its end
+  // total strain grows linearly over the step (model.md §4.3)
   auto strain_at = [&](const Real& time, Real* out) {
     const Real a = time / dt;
     for (int k = 0; k < 9; ++k) out[k] = p.e0[k] + a * (e_end[k] - p.e0[k]);
   };
+  // |F_d| is convex along the straight strain path: below the threshold at both ends, the step is elastic
+  // throughout and needs no sub-steps for the strain; otherwise no sub-step may move the strain by more than
+  // the fraction f of the elastic strain, or a step that starts elastic jumps past the yield point unrelaxed
+  Real e[9];
+  strain_at(Real(0), e);
+  const Mask<Real> elastic = below_threshold(prm, p, b, e) && below_threshold(prm, p, b, e_end);
+  Real erate = 0;
+  for (int k = 0; k < 9; ++k) erate += (e_end[k] - p.e0[k]) * (e_end[k] - p.e0[k]);
+  erate = sqrt(erate) / dt;
   Mask<Real> active = t < dt;
   while (any(active)) {
     const Mask<Real> capped = active && res.substeps >= prm.max_substeps;
     res.converged = res.converged && !capped;
     active = active && !capped;
     if (!any(active)) break;
-    // the sub-step is chosen with the strain at its start, then applied with the strain at its end
-    strain_at(t, p.e);
-    Real S[9];
-    stress_deviator(p, S);
-    Real rhoI_total = p.rhoI[0];
-    for (int d = 1; d < kSlipSystems; ++d) rhoI_total += p.rhoI[d];
-    const Real Ys = prm.Ys0 + prm.A_I * p.G * b * sqrt(rhoI_total);  // (18), (19)
-    const Real threshold = 0.5 * b * Ys;
-    Real wdot[9] = {}, dD[kSlipSystems], dI[kSlipSystems];
-    for (int d = 0; d < kSlipSystems; ++d) {
-      const Real F = b * ddot(p.M[d], S);  // (17)
-      const Real Feff = select(fabs(F) > threshold, F - copysign(threshold, F), Real(0));  // (15)
-      const Real V = ct * dislocation_velocity_ratio(Real(Feff / (ct * B)));               // (14)
-      const Real rD = p.rhoD[d], rI = p.rhoI[d];
-      const Real bDV = b * rD * V;
-      for (int k = 0; k < 9; ++k) wdot[k] += bDV * p.M[d][k];  // (10)
-      const Real Fmult = prm.multiplication_effective_force ? Feff : F;
-      const Real QD = prm.k_D * b * rD * fabs(Fmult * V);  // (22): F and V share a sign
-      const Real QI = select(rD > prm.rho_free, prm.V_I * (rD - prm.rho_free) * sqrt(rI), Real(0));  // (23)
-      const Real QA = 2 * prm.k_A * b * fabs(V) * rD * rD;  // (24)
-      const Real QAI = prm.k_A * b * fabs(V) * rD * rI;     // (24)
-      dD[d] = QD - QI - QA - QAI - rD * p.divv;             // (20)
-      dI[d] = QI - QAI - rI * p.divv;                       // (21)
-    }
-    // sub-step: plastic strain increment <= fraction of the elastic strain; densities change
-    // by at most the same fraction
-    Real h = dt - t;
+    // explicit mid-point: the rates at the sub-step's start choose its size h and predict the half step,
+    // whose rates advance it
+    strain_at(t, e);
+    const Rates<Real> r0 = slip_rates(prm, p, b, ct, B, e, p.w, p.rhoD, p.rhoI);
     Real ee = 0, wr = 0;
-    for (int k = 0; k < 9; ++k) ee += (p.e[k] - p.w[k]) * (p.e[k] - p.w[k]), wr += wdot[k] * wdot[k];
-    ee = sqrt(ee), wr = sqrt(wr);
-    const double f = prm.substep_fraction;
-    h = select(wr > 0, min(h, f * max(ee, Real(1e-12)) / wr), h);
+    for (int k = 0; k < 9; ++k) ee += (e[k] - p.w[k]) * (e[k] - p.w[k]), wr += r0.wdot[k] * r0.wdot[k];
+    ee = max(sqrt(ee), Real(1e-12)), wr = sqrt(wr);
+    Real h = dt - t;
+    h = select(wr > 0, min(h, f * ee / wr), h);
+    h = select(!elastic && erate > 0, min(h, f * ee / erate), h);
     for (int d = 0; d < kSlipSystems; ++d) {
-      h = select(dD[d] != 0, min(h, f * max(p.rhoD[d], Real(1)) / fabs(dD[d])), h);
-      h = select(dI[d] != 0, min(h, f * max(p.rhoI[d], Real(1)) / fabs(dI[d])), h);
+      h = select(r0.dD[d] != 0, min(h, f * max(p.rhoD[d], Real(1)) / fabs(r0.dD[d])), h);
+      h = select(r0.dI[d] != 0, min(h, f * max(p.rhoI[d], Real(1)) / fabs(r0.dI[d])), h);
     }
     h = max(h, Real(1e-6 * dt));
     h = select(t + h > dt * (1 - 1e-12), dt - t, h);  // 0 in lanes that have reached dt
     h = select(active, h, Real(0));                    // and in lanes stopped at the sub-step cap
-    strain_at(t + h, p.e);
-    stress_deviator(p, S);
-    res.work += ddot(S, wdot) * h;
-    for (int k = 0; k < 9; ++k) p.w[k] += wdot[k] * h;
+    Real wh[9], rDh[kSlipSystems], rIh[kSlipSystems];
+    for (int k = 0; k < 9; ++k) wh[k] = p.w[k] + 0.5 * h * r0.wdot[k];
+    for (int d = 0; d < kSlipSystems; ++d)
+      rDh[d] = max(p.rhoD[d] + 0.5 * h * r0.dD[d], Real(0)), rIh[d] = max(p.rhoI[d] + 0.5 * h * r0.dI[d], Real(0));
+    // an elastic step keeps the start's rates (density changes by compression only): a particle's result then
+    // does not depend on whether its SIMD neighbours flow
+    Rates<Real> r = r0;
+    if (any(active && !elastic)) {
+      strain_at(t + 0.5 * h, e);
+      const Rates<Real> rm = slip_rates(prm, p, b, ct, B, e, wh, rDh, rIh);
+      for (int k = 0; k < 9; ++k) r.wdot[k] = select(elastic, r0.wdot[k], rm.wdot[k]), r.S[k] = select(elastic, r0.S[k], rm.S[k]);
+      for (int d = 0; d < kSlipSystems; ++d)
+        r.dD[d] = select(elastic, r0.dD[d], rm.dD[d]), r.dI[d] = select(elastic, r0.dI[d], rm.dI[d]);
+    }
+    // the work at the stress that drives the flow, the mid-point's (model.md §4.3)
+    res.work += ddot(r.S, r.wdot) * h;
+    for (int k = 0; k < 9; ++k) p.w[k] += r.wdot[k] * h;
     for (int d = 0; d < kSlipSystems; ++d) {
-      p.rhoD[d] = max(p.rhoD[d] + dD[d] * h, Real(0));
-      p.rhoI[d] = max(p.rhoI[d] + dI[d] * h, Real(0));
+      p.rhoD[d] = max(p.rhoD[d] + r.dD[d] * h, Real(0));
+      p.rhoI[d] = max(p.rhoI[d] + r.dI[d] * h, Real(0));
     }
     t += h;
     res.substeps += select(active, Real(1), Real(0));

@@ -2,9 +2,9 @@
 // Dislocation plasticity of one material point (model.md §3-§4): Orowan plastic strain rate (10)
 // from 12 slip systems with the quasi-stationary velocity (14-15), Taylor hardening (18-19) and
 // the mobile/immobile density kinetics (20-24). Integrated over a global step by adaptive
-// sub-steps whose size keeps each plastic strain increment a small fraction of the elastic
-// strain and each density change a small fraction of the density, so it stays stable and
-// accurate when the step is far longer than the plastic relaxation time.
+// explicit mid-point sub-steps whose size keeps each plastic and total strain increment a small
+// fraction of the elastic strain and each density change a small fraction of the density, so it
+// stays stable and accurate when the step is far longer than the plastic relaxation time.
 #include "simd/simd.hpp"
 #include "slip_systems.hpp"
 
@@ -46,7 +46,7 @@ using MaterialPoint = MaterialPointT<double>;
 
 template <class Real>
 struct PlasticResultT {
-  Real work = 0;      // J/m^3: integral of S : wdot over the step
+  Real work = 0;      // J/m^3: integral of S : wdot over the step (model.md §4.3)
   Real substeps = 0;  // counted as Real so that each lane keeps its own
   Mask<Real> converged = Mask<Real>(true);  // false: max_substeps reached
 };
