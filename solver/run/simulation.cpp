@@ -38,6 +38,7 @@ Simulation::Simulation(scene::Scene s, parallel::Comm comm)
   if (scene_.bulk_viscosity.on()) p_.q.assign(p_.n, 0.0);  // the rod starts in rigid motion: no compression
   p_.av_reconstruct = scene_.av_reconstruct;
   p_.hourglass = scene_.hourglass;
+  p_.hourglass_viscous = scene_.hourglass_viscous;
   if (scene_.total_lagrangian) p_.stretch.assign(p_.n, 1.0);  // the reference configuration
   if (p_.av_reconstruct)
     for (auto& d : p_.strain_rate) d.assign(p_.n, 0.0);  // rigid motion

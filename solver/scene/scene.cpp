@@ -12,7 +12,7 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   const JsonReader r(j, name);
   r.reject_unknown({"description", "rod", "particles", "impact_velocity_m_s", "initial_temperature_K", "material",
                     "eos", "time", "orientation_seed", "neighbour_skin_fraction", "kernel_normalisation", "velocity_gradient", "artificial_viscosity", "anvil",
-                    "formulation", "hourglass_control", "output"});
+                    "formulation", "hourglass_control", "hourglass_form", "output"});
   Scene s;
   const JsonReader rod = r.child("rod");
   rod.reject_unknown({"length_m", "diameter_m"});
@@ -94,6 +94,9 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& name, const st
   if (r.has("hourglass_control") && !s.total_lagrangian)
     r.fail("hourglass_control", "no hourglass_control unless formulation is \"total_lagrangian\"");
   s.hourglass = r.in_range("hourglass_control", 0.0, 100.0, 0.0);
+  if (r.has("hourglass_form") && !s.total_lagrangian)
+    r.fail("hourglass_form", "no hourglass_form unless formulation is \"total_lagrangian\"");
+  s.hourglass_viscous = r.one_of("hourglass_form", {"stiffness", "viscous_when_plastic"}, "stiffness") == "viscous_when_plastic";
   if (s.total_lagrangian) {  // what the reference-configuration sums do not have (sph/total_lagrangian.hpp)
     const auto refuse = [&](const std::string& other) {
       r.fail("formulation", "\"updated_lagrangian\" with " + other + " (the total-Lagrangian sums need leapfrog, carry their "

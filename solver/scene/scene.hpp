@@ -43,6 +43,7 @@ struct Scene {
   // §6.10), with /hourglass_control's alpha; "updated_lagrangian" (the article's): the sums of sph/rates.hpp
   bool total_lagrangian = false;
   double hourglass = 0;
+  bool hourglass_viscous = false;  // /hourglass_form "viscous_when_plastic": (45b) in plastic pairs
   bool anvil_stick = false;                 // /anvil/friction "stick": contact removes tangential velocity
   bool anvil_hold = false;                  // /anvil/separation "none": a particle on the anvil plane cannot leave it
   bool anvil_mirror = false;                // /anvil/boundary "mirror": the sums see the rod's image in the anvil face

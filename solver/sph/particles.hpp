@@ -27,6 +27,7 @@ struct Particles {
   bool mirror_anvil = false;  // the sums add the particles' images in the anvil plane z = 0 (model.md §6.7)
   bool av_reconstruct = false;  // (34) on reconstructed velocities, (34c) (sph/viscosity_reconstruction.hpp)
   double hourglass = 0;  // alpha of the total-Lagrangian hourglass force (45) (sph/total_lagrangian.hpp)
+  bool hourglass_viscous = false;  // (45b) in pairs with a plastic particle, (45) in the others
   Vec3Field x, v;      // m, m/s
   Field rho, E;        // kg/m^3, J/kg (specific "hydrostatic" internal energy, model.md §1)
   Field P, T, K, c;    // Pa, K, Pa, m/s (bulk sound speed sqrt(K/rho))
@@ -101,6 +102,7 @@ struct Rates {
   Tensor A;
   // total-Lagrangian sums only (sph/total_lagrangian.hpp): F, dF/dt and T of the last passes
   Tensor tl_F, tl_Fdot, tl_T;
+  Field tl_plastic;  // 1 where the viscous hourglass form (45b) applies (sph/total_lagrangian.hpp), else 0
   Field anvil_v2; // m^2/s^2: twice the specific kinetic energy the anvil took in the step (run/integrators/anvil.hpp)
   void resize(std::size_t count, bool correction = true);
 };

@@ -45,6 +45,7 @@ double reference_volume(const Particles& p) { return 0.5 * p.h * p.h * p.h; }  /
 // dX = X_i - X_j, R = |dX|; Fi, Fj the two deformation gradients. Returns the force (N) in fv.
 struct PairDamping {
   double m, h, V0, eps2, fs, alpha, beta, hg;  // fs: the kernel normalisation (34) uses
+  const double* plastic;                       // (45b)'s flags (Rates::tl_plastic), null for (45) everywhere
   bool on() const { return alpha > 0 || beta > 0 || hg > 0; }
   // pair k of rp, dx and dv at the pass's geometry
   void operator()(const Particles& p, const ReferencePairs& rp, std::size_t i, std::size_t k, const double dx[3],
@@ -63,13 +64,26 @@ struct PairDamping {
     }
     if (hg > 0 && r > 0) {
       // (45): the separation the two particles' F predict, (F_i + F_j) X_ji / 2, against the one they have (x_ji)
-      double delta = 0;
+      double delta = 0, err2 = 0;
       for (int c = 0; c < 3; ++c) {
         const double predicted = -0.5 * ((Fi[3 * c] + Fj[3 * c]) * dX[0] + (Fi[3 * c + 1] + Fj[3 * c + 1]) * dX[1] +
                                          (Fi[3 * c + 2] + Fj[3 * c + 2]) * dX[2]);
         delta += (predicted + dx[c]) * -dx[c];
+        err2 += (predicted + dx[c]) * (predicted + dx[c]);
       }
       delta /= r;
+      if (plastic && (plastic[i] > 0 || plastic[j] > 0)) {
+        // (45b): a stiffness scaled by the bulk modulus would resist the plastic flow itself; a viscosity on the
+        // error's growth damps the mode and leaves the flow to the stress
+        if (va * delta < 0) {
+          const double eps = std::sqrt(err2) / R;  // no floor (LAMMPS' 0.05): zero on a linear motion
+          const double theta = -h * va / (r2 + eps2);
+          const double Theta = eps * hg * theta * (p.c[i] + p.c[j]) / (p.rho[i] + p.rho[j]);
+          const double f = fs * rp.f[k] * R / r;
+          for (int c = 0; c < 3; ++c) fv[c] -= m * m * f * Theta * dx[c];
+        }
+        return;
+      }
       const double K = 0.5 * (p.rho[i] * p.c[i] * p.c[i] + p.rho[j] * p.c[j] * p.c[j]);
       const double mag = hg * K * V0 * V0 * rp.W[k] * delta / (R * R);
       for (int c = 0; c < 3; ++c) fv[c] += mag * dx[c] / r;  // delta > 0: closer than F predicts, pushed apart
@@ -77,9 +91,10 @@ struct PairDamping {
   }
 };
 
-PairDamping damping(const Particles& p) {
+PairDamping damping(const Particles& p, const Rates& r) {
   const double h = p.h;
-  return {p.mass, h, reference_volume(p), 0.01 * h * h, p.kernel_scale, p.av_alpha, p.av_beta, p.hourglass};
+  return {p.mass,      h,          reference_volume(p), 0.01 * h * h, p.kernel_scale, p.av_alpha, p.av_beta,
+          p.hourglass, p.hourglass_viscous ? r.tl_plastic.data() : nullptr};
 }
 
 }  // namespace
@@ -176,9 +191,20 @@ void tl_stress(const Particles& p, const Tensor& F, const ReferencePairs& rp, bo
   }
 }
 
+void tl_plastic_flags(const Particles& p, Rates& out) {
+  out.tl_plastic.resize(p.n, 0.0);
+  if (p.w[0].empty()) return;  // an elastic material: never plastic
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = p.first; i < p.last; ++i) {
+    double ww = 0;
+    for (int k = 0; k < 9; ++k) ww += p.w[k][i] * p.w[k][i];
+    out.tl_plastic[i] = 2.0 / 3.0 * ww > 1e-6 ? 1.0 : 0.0;
+  }
+}
+
 void tl_forces(const Particles& p, const ReferencePairs& rp, const Tensor& F, const Tensor& T, Rates& out) {
   const double V0 = reference_volume(p), inv_m = 1 / p.mass;
-  const PairDamping damp = damping(p);
+  const PairDamping damp = damping(p, out);
   const std::size_t own = rp.offset.size() - 1;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < own; ++k) {
@@ -207,7 +233,7 @@ void tl_forces(const Particles& p, const ReferencePairs& rp, const Tensor& F, co
 void tl_kinematics(const Particles& p, const ReferencePairs& rp, const Tensor& F, const Tensor& Fdot, double shift,
                    Rates& out) {
   const double inv_m = 1 / p.mass;
-  const PairDamping damp = damping(p);
+  const PairDamping damp = damping(p, out);
   const std::size_t own = rp.offset.size() - 1;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < own; ++k) {

@@ -9,6 +9,9 @@
 //   m a_a   = V0^2 sum_b (T_a + T_b) g_ab + viscosity + hourglass,  T = J sigma F^-T M^-T       (44)
 //   hourglass on a from b: -alpha K_ab V0^2 W(|X_ab|) delta_ab / |X_ab|^2 x_ba / |x_ba|,
 //             delta_ab = ((F_a + F_b) X_ba / 2 - x_ba) . x_ba / |x_ba|                          (45)
+//   or, where a or b is plastic (hourglass_form "viscous_when_plastic", LAMMPS' TLSPH), a pair viscosity
+//   (34)'s linear term with alpha eps_ab, eps_ab = |(F_a + F_b) X_ba / 2 - x_ba| / |X_ab|, acting
+//   only while the pair's motion makes delta_ab grow (v_ab . x_ab and delta_ab of opposite sign)     (45b)
 // X_ab = X_a - X_b, x_ba = x_b - x_a, V0 = m / rho0, J = rho0 / rho, sigma = S - (P + q) I, K_ij the pair's mean
 // rho c^2. (44) is the derivative of the stored energy sum_a V0 P_a : F_a, so its power is exactly
 // -sum_a V0 (J sigma F^-T)_a : dF_a/dt and its pair terms cancel (momentum is exact). The viscosity is (34) on the
@@ -46,6 +49,10 @@ void tl_deformation(const Particles& p, const ReferencePairs& rp, double shift, 
 
 // T_a of (44) from F, M^-T, the stress deviator (when deviatoric) and P (+ q)
 void tl_stress(const Particles& p, const Tensor& F, const ReferencePairs& rp, bool deviatoric, Tensor& T);
+
+// out.tl_plastic of the owned particles: 1 where the equivalent plastic strain sqrt(2/3 w : w) exceeds 1e-3 (as
+// LAMMPS' TLSPH), else 0. (45b) reads it on the halo too.
+void tl_plastic_flags(const Particles& p, Rates& out);
 
 // (44) with (34) and (45): out.dv, at the positions x (F at x, T and F on the halo)
 void tl_forces(const Particles& p, const ReferencePairs& rp, const Tensor& F, const Tensor& T, Rates& out);

@@ -131,9 +131,10 @@ TEST(DislocationModel, StableWhenTheStepIsFarLongerThanRelaxation) {
   EXPECT_NEAR(big, small, 0.1 * small);
 }
 
-TEST(DislocationModel, PlasticWorkConvergesToTheElasticEnergyItReleases) {
-  // held at a fixed strain beyond yield the point relaxes: the work it reports as heat and stored energy must
-  // approach the drop of the elastic energy G |e - w|^2, at second order in the sub-step size
+TEST(DislocationModel, PlasticWorkIsTheElasticEnergyItReleases) {
+  // held at a fixed strain beyond yield the point relaxes: the work it reports as heat and stored energy must be
+  // the drop of the elastic energy G |e - w|^2 (to round-off, at any sub-step size), or the energy budget gains
+  // or loses what the heat misstates
   auto relax = [](double fraction) {
     DislocationParams prm;
     prm.substep_fraction = fraction;
@@ -173,8 +174,8 @@ TEST(DislocationModel, PlasticWorkConvergesToTheElasticEnergyItReleases) {
   const auto [fine, n_fine] = relax(0.005);
   std::printf("[ measured ] relaxation at fixed strain: work - released = %.2e / %.2e of it (%.0f / %.0f sub-steps)\n", coarse,
               fine, n_coarse, n_fine);
-  EXPECT_LT(std::fabs(coarse), 2e-3);
-  EXPECT_LT(std::fabs(fine), 0.03 * std::fabs(coarse));  // ten times finer: second order
+  EXPECT_LT(std::fabs(coarse), 1e-12);
+  EXPECT_LT(std::fabs(fine), 1e-12);
 }
 
 namespace {

@@ -154,6 +154,9 @@ std::vector<Case> documented_keys() {
       {"/formulation", "eulerian"},  // refused
       {"/hourglass_control", 0.3, {{"/formulation", "total_lagrangian"}}},
       {"/hourglass_control", 0.3},  // refused: only with the total-Lagrangian sums
+      {"/hourglass_form", "viscous_when_plastic", {{"/formulation", "total_lagrangian"}, {"/hourglass_control", 0.3}}},
+      {"/hourglass_form", "viscous_when_plastic"},  // refused: only with the total-Lagrangian sums
+      {"/hourglass_form", "viscous", {{"/formulation", "total_lagrangian"}}},  // refused
       {"/output/timeseries_every_steps", 5},
       {"/output/snapshot_every_s", 3e-7},
       {"/output/snapshot_fields", json::array({"density", "pressure"})},

@@ -347,6 +347,18 @@ TEST(Decomposition, TotalLagrangianSplitAndRestartedContinuesTheOneRankRun) {
     EXPECT_EQ(dist.last_dt(), one.last_dt());
     EXPECT_EQ(mismatches(dist, one), 0);
   }
+  {  // (45b): the plastic flags travel to the halo
+    auto v = j;
+    v["hourglass_form"] = "viscous_when_plastic";
+    v["hourglass_control"] = 3.0;
+    run::Simulation one(make(v)), dist(make(v), world()), stiff(make(j));
+    for (int s = 0; s < 120; ++s) {
+      const bool f1 = one.step().has_value(), f2 = dist.step().has_value(), f3 = stiff.step().has_value();
+      EXPECT_FALSE(f1 || f2 || f3) << "step " << s;
+    }
+    EXPECT_EQ(mismatches(dist, one), 0);
+    EXPECT_GT(mismatches(one, stiff), 0) << "the viscous form changed nothing";
+  }
   const auto dir = shared_dir("annsph_test_mpi_tl");
   run::Simulation one(make(j));
   checkpoint_on_ranks(j, 60, dir / "c.h5");

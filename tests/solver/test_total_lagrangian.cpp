@@ -115,6 +115,60 @@ TEST(TotalLagrangian, TheHourglassForceActsOnlyOnTheMotionFNotFollows) {
   EXPECT_LT(work, 0);  // the force opposes the mode
 }
 
+// (45b) in plastic pairs: nothing on a linear motion, nothing while the mode shrinks, a force that takes energy while
+// it grows; in elastic pairs (45) as before
+TEST(TotalLagrangian, TheViscousHourglassFormDampsOnlyAGrowingModeInPlasticPairs) {
+  Block b;
+  b.zero_viscosity();
+  b.p.hourglass = 2;
+  b.p.hourglass_viscous = true;
+  for (auto& w : b.p.w) w.assign(b.p.n, 0.0);
+  const auto forces = [&] {
+    tl_plastic_flags(b.p, b.r);
+    tl_deformation(b.p, b.rp, 0.0, b.r.tl_F, nullptr);
+    for (auto& t : b.r.tl_T) t.assign(b.p.n, 0.0);  // no stress: the hourglass force alone
+    tl_forces(b.p, b.rp, b.r.tl_F, b.r.tl_T, b.r);
+  };
+  const auto largest = [&] {
+    double amax = 0;
+    for (std::size_t i = 0; i < b.p.n; ++i)
+      for (int k = 0; k < 3; ++k) amax = std::max(amax, std::fabs(b.r.dv[k][i]));
+    return amax;
+  };
+  // a zig-zag on a linear motion, as in the stiffness form's test, the mode's velocity along it
+  b.linear(kA, kB);
+  std::vector<double> u(b.p.n);
+  for (std::size_t i = 0; i < b.p.n; ++i) {
+    const long plane = std::lround((b.X()[2][i] - 0.25e-3) / 0.5e-3);
+    u[i] = (plane % 2 ? 1 : -1) * 2e-6;
+    b.p.x[0][i] += u[i];
+  }
+  forces();  // elastic everywhere: the stiffness form
+  const Rates stiffness = b.r;
+  b.p.hourglass_viscous = false;
+  forces();
+  for (std::size_t i = 0; i < b.p.n; ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(b.r.dv[k][i], stiffness.dv[k][i]);
+  b.p.hourglass_viscous = true;
+  for (std::size_t i = 0; i < b.p.n; ++i) b.p.w[0][i] = 0.01, b.p.w[4][i] = -0.01;  // plastic everywhere
+  const auto mode_power = [&](double sign) {
+    for (std::size_t i = 0; i < b.p.n; ++i) b.p.v[0][i] = u[i] / 2e-6 * sign * 5.0;  // the mode's velocity alone
+    for (std::size_t i = 0; i < b.p.n; ++i) b.p.v[1][i] = b.p.v[2][i] = 0;
+    forces();
+    double power = 0;
+    for (std::size_t i = 0; i < b.p.n; ++i)
+      for (int k = 0; k < 3; ++k) power += b.p.mass * b.r.dv[k][i] * b.p.v[k][i];
+    return power;
+  };
+  const double growing = mode_power(1), shrinking = mode_power(-1);
+  EXPECT_LT(growing, 0);  // it takes the growing mode's energy
+  EXPECT_LT(std::fabs(shrinking), 1e-3 * std::fabs(growing));  // and leaves a shrinking one to the stress
+  // a linear motion: F predicts every separation, no force whatever the velocity
+  b.linear(kA, kB);
+  forces();
+  EXPECT_LT(largest(), 1e-6);
+}
+
 TEST(TotalLagrangian, PairForcesCancelTheirPowerIsTheStressPowerAndTheDampingHeats) {
   Block b;
   std::mt19937_64 rng(7);

@@ -27,7 +27,6 @@ void stress_deviator(const MaterialPointT<Real>& p, Real* S) {
 namespace {
 template <class Real>
 struct Rates {
-  Real S[9] = {};  // the stress deviator they were evaluated at
   Real wdot[9] = {}, dD[kSlipSystems] = {}, dI[kSlipSystems] = {};
 };
 
@@ -46,7 +45,7 @@ Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>&
   using std::copysign, std::fabs, std::sqrt;
   using simd::copysign, simd::fabs, simd::sqrt;
   Rates<Real> r;
-  Real* S = r.S;
+  Real S[9];
   for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (e[k] - w[k]);
   const Real threshold = slip_threshold(prm, p.G, b, rI);
   for (int d = 0; d < kSlipSystems; ++d) {
@@ -96,54 +95,65 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
     const Real a = time / dt;
     for (int k = 0; k < 9; ++k) out[k] = p.e0[k] + a * (e_end[k] - p.e0[k]);
   };
-  // |F_d| is convex along the straight strain path: below the threshold at both ends, the step is elastic
-  // throughout and needs no sub-steps for the strain; otherwise no sub-step may move the strain by more than
-  // the fraction f of the elastic strain, or a step that starts elastic jumps past the yield point unrelaxed
+  // |F_d| is convex along the straight strain path: below the threshold at both ends, no system flows on the way and
+  // the strain needs no sub-steps; otherwise no sub-step may move the strain by more than the fraction f of the
+  // elastic strain (floored at the yield strain), or a step that starts elastic jumps past the yield point unrelaxed
   Real e[9];
   strain_at(Real(0), e);
   const Mask<Real> elastic = below_threshold(prm, p, b, e) && below_threshold(prm, p, b, e_end);
   Real erate = 0;
   for (int k = 0; k < 9; ++k) erate += (e_end[k] - p.e0[k]) * (e_end[k] - p.e0[k]);
   erate = sqrt(erate) / dt;
+  // the largest h (up to h0) whose increments at rates r stay within the fractions
+  const auto limit = [&](const Rates<Real>& r, const Real& ee, Real h) {
+    Real wr = 0;
+    for (int k = 0; k < 9; ++k) wr += r.wdot[k] * r.wdot[k];
+    wr = sqrt(wr);
+    h = select(wr > 0, min(h, f * ee / wr), h);
+    for (int d = 0; d < kSlipSystems; ++d) {
+      h = select(r.dD[d] != 0, min(h, f * max(p.rhoD[d], Real(1)) / fabs(r.dD[d])), h);
+      h = select(r.dI[d] != 0, min(h, f * max(p.rhoI[d], Real(1)) / fabs(r.dI[d])), h);
+    }
+    return h;
+  };
   Mask<Real> active = t < dt;
   while (any(active)) {
     const Mask<Real> capped = active && res.substeps >= prm.max_substeps;
     res.converged = res.converged && !capped;
     active = active && !capped;
     if (!any(active)) break;
-    // explicit mid-point: the rates at the sub-step's start choose its size h and predict the half step,
-    // whose rates advance it
+    // explicit mid-point: the rates at the sub-step's start choose its size h and predict the half step, whose
+    // rates advance it; where those would move more than the fractions allow, h shrinks to their limit and the
+    // half step is predicted again (once: the second prediction is from the same start rates)
     strain_at(t, e);
     const Rates<Real> r0 = slip_rates(prm, p, b, ct, B, e, p.w, p.rhoD, p.rhoI);
-    Real ee = 0, wr = 0;
-    for (int k = 0; k < 9; ++k) ee += (e[k] - p.w[k]) * (e[k] - p.w[k]), wr += r0.wdot[k] * r0.wdot[k];
-    ee = max(sqrt(ee), Real(1e-12)), wr = sqrt(wr);
-    Real h = dt - t;
-    h = select(wr > 0, min(h, f * ee / wr), h);
-    h = select(!elastic && erate > 0, min(h, f * ee / erate), h);
-    for (int d = 0; d < kSlipSystems; ++d) {
-      h = select(r0.dD[d] != 0, min(h, f * max(p.rhoD[d], Real(1)) / fabs(r0.dD[d])), h);
-      h = select(r0.dI[d] != 0, min(h, f * max(p.rhoI[d], Real(1)) / fabs(r0.dI[d])), h);
-    }
-    h = max(h, Real(1e-6 * dt));
-    h = select(t + h > dt * (1 - 1e-12), dt - t, h);  // 0 in lanes that have reached dt
-    h = select(active, h, Real(0));                    // and in lanes stopped at the sub-step cap
-    Real wh[9], rDh[kSlipSystems], rIh[kSlipSystems];
-    for (int k = 0; k < 9; ++k) wh[k] = p.w[k] + 0.5 * h * r0.wdot[k];
-    for (int d = 0; d < kSlipSystems; ++d)
-      rDh[d] = max(p.rhoD[d] + 0.5 * h * r0.dD[d], Real(0)), rIh[d] = max(p.rhoI[d] + 0.5 * h * r0.dI[d], Real(0));
-    // an elastic step keeps the start's rates (density changes by compression only): a particle's result then
-    // does not depend on whether its SIMD neighbours flow
-    Rates<Real> r = r0;
-    if (any(active && !elastic)) {
-      strain_at(t + 0.5 * h, e);
-      const Rates<Real> rm = slip_rates(prm, p, b, ct, B, e, wh, rDh, rIh);
-      for (int k = 0; k < 9; ++k) r.wdot[k] = select(elastic, r0.wdot[k], rm.wdot[k]), r.S[k] = select(elastic, r0.S[k], rm.S[k]);
+    Real ee = 0;
+    for (int k = 0; k < 9; ++k) ee += (e[k] - p.w[k]) * (e[k] - p.w[k]);
+    ee = max(sqrt(ee), Real(1e-12));
+    const Real yield_strain = slip_threshold(prm, p.G, b, p.rhoI) / (std::sqrt(2.0) * p.G * b);
+    Real h = limit(r0, ee, dt - t);
+    h = select(!elastic && erate > 0, min(h, f * max(ee, yield_strain) / erate), h);
+    Rates<Real> r;
+    Real em[9], wh[9];
+    for (int pass = 0; pass < 2; ++pass) {
+      h = max(h, Real(1e-6 * dt));
+      h = select(t + h > dt * (1 - 1e-12), dt - t, h);  // 0 in lanes that have reached dt
+      h = select(active, h, Real(0));                    // and in lanes stopped at the sub-step cap
+      Real rDh[kSlipSystems], rIh[kSlipSystems];
+      for (int k = 0; k < 9; ++k) wh[k] = p.w[k] + 0.5 * h * r0.wdot[k];
       for (int d = 0; d < kSlipSystems; ++d)
-        r.dD[d] = select(elastic, r0.dD[d], rm.dD[d]), r.dI[d] = select(elastic, r0.dI[d], rm.dI[d]);
+        rDh[d] = max(p.rhoD[d] + 0.5 * h * r0.dD[d], Real(0)), rIh[d] = max(p.rhoI[d] + 0.5 * h * r0.dI[d], Real(0));
+      strain_at(t + 0.5 * h, em);
+      r = slip_rates(prm, p, b, ct, B, em, wh, rDh, rIh);
+      const Real hm = limit(r, ee, h);
+      if (pass == 1 || !any(hm < h)) break;
+      h = hm;
     }
-    // the work at the stress that drives the flow, the mid-point's (model.md §4.3)
-    res.work += ddot(r.S, r.wdot) * h;
+    // the work at the mid-point stress 2G (e(t + h/2) - w - wdot h / 2): at a fixed strain exactly the elastic
+    // energy G |e - w|^2 the increment releases, and in a steady flow the stress that drives it (model.md §4.3)
+    Real work = 0;
+    for (int k = 0; k < 9; ++k) work += 2 * p.G * (em[k] - p.w[k] - 0.5 * h * r.wdot[k]) * r.wdot[k];
+    res.work += work * h;
     for (int k = 0; k < 9; ++k) p.w[k] += r.wdot[k] * h;
     for (int d = 0; d < kSlipSystems; ++d) {
       p.rhoD[d] = max(p.rhoD[d] + r.dD[d] * h, Real(0));

@@ -36,7 +36,7 @@ struct DislocationParams {  // Table 1 (model.md §5.1), SI
 template <class Real>
 struct MaterialPointT {
   Real rho = 0, T = 0, divv = 0, G = 0;   // kg/m^3, K, 1/s, Pa
-  Real e0[9] = {};                        // deviatoric total strain dev(u) at the start of the step
+  Real e0[9] = {};                        // deviatoric total strain at the start of the step, in its end frame
   Real e[9] = {};                         // ... and at its end; sub-steps follow the straight path
   Real w[9] = {};                         // plastic strain, evolves
   Real rhoD[kSlipSystems] = {}, rhoI[kSlipSystems] = {};

@@ -28,7 +28,12 @@ StepResult LeapfrogTotalLagrangian::advance(StepContext& c, double dt, double dt
     c.exchange(c.force_fields);
     sph::tl_deformation(p, rp, 0.0, r.tl_F, nullptr);
     sph::tl_stress(p, r.tl_F, rp, c.material.deviatoric(), r.tl_T);
-    c.exchange(fields_of(r.tl_F, &r.tl_T));
+    std::vector<sph::Field*> halo = fields_of(r.tl_F, &r.tl_T);
+    if (p.hourglass_viscous) {
+      sph::tl_plastic_flags(p, r);
+      halo.push_back(&r.tl_plastic);
+    }
+    c.exchange(halo);
     sph::tl_forces(p, rp, r.tl_F, r.tl_T, r);
   }
   StepResult out;
