@@ -184,12 +184,13 @@ namespace {
 MaterialPoint lane_case(int c) {
   DislocationParams prm;
   MaterialPoint p;
-  p.rho = 8930 + 10 * c, p.T = 300 + 50 * c, p.G = shear_modulus(140e9, prm.poisson);
+  p.rho = 8930 + 10 * c, p.T = 300 + 50 * c, p.G = shear_modulus(140e9, prm.poisson), p.divv = -2e3;
   double Q[9];
   random_rotation(11, c, Q);
   const auto& s = fcc_slip_systems();
   for (int d = 0; d < kSlipSystems; ++d) {
-    p.rhoD[d] = c == 3 ? 1e13 : 1e11, p.rhoI[d] = 1e13;
+    // case 1: elastic but above rho_free, so immobilisation (23) sub-steps it while it does not flow
+    p.rhoD[d] = c == 3 ? 1e13 : (c == 1 ? 1e12 : 1e11), p.rhoI[d] = 1e13;
     double QM[9], Qt[9];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
@@ -207,10 +208,13 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
   const DislocationParams prm;
   const double dt = 2e-8;
   MaterialPoint one[4];
-  MaterialPointT<RealV> block, swapped;  // swapped: the same points in reverse lane order
+  MaterialPointT<RealV> block, swapped, elastic;  // swapped: the same points in reverse lane order; elastic: case 1 in every lane
   for (int c = 0; c < 4; ++c) one[c] = lane_case(c);
-  auto to_lanes = [&](MaterialPointT<RealV>& b, bool reverse) {
-    auto lane = [&](auto member) { return RealV([&](auto l) { return member(one[reverse ? 3 - l : l]); }); };
+  auto to_lanes = [&](MaterialPointT<RealV>& b, bool reverse, int only = -1) {
+    auto lane = [&](auto member) {
+      return RealV([&](auto l) { return member(one[only >= 0 ? only : reverse ? 3 - l : l]); });
+    };
+    b.divv = lane([](const MaterialPoint& p) { return p.divv; });
     b.rho = lane([](const MaterialPoint& p) { return p.rho; });
     b.T = lane([](const MaterialPoint& p) { return p.T; });
     b.G = lane([](const MaterialPoint& p) { return p.G; });
@@ -222,6 +226,7 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
   };
   to_lanes(block, false);
   to_lanes(swapped, true);
+  to_lanes(elastic, false, 1);
   double substeps_scalar[4] = {0, 0, 0, 0}, substeps_block[4] = {0, 0, 0, 0};
   for (int step = 1; step <= 50; ++step) {
     for (int c = 0; c < 4; ++c) {
@@ -230,12 +235,12 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
       for (int k = 0; k < 9; ++k) one[c].e0[k] = one[c].e[k], one[c].e[k] = e[k];
       substeps_scalar[c] += advance_plasticity(prm, dt, one[c]).substeps;
     }
-    for (auto* b : {&block, &swapped}) {
+    for (auto* b : {&block, &swapped, &elastic}) {
       const bool rev = b == &swapped;
       for (int k = 0; k < 9; ++k) {
         b->e0[k] = b->e[k];
         b->e[k] = RealV([&](auto l) {
-          const int c = rev ? 3 - l : l;
+          const int c = b == &elastic ? 1 : rev ? 3 - l : l;
           const double eps = lane_rate[c] * dt * step;
           return k == 8 ? -eps : (k == 0 || k == 4 ? eps / 2 : 0.0);
         });
@@ -243,6 +248,7 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
     }
     const auto r = advance_plasticity(prm, dt, block);
     advance_plasticity(prm, dt, swapped);
+    advance_plasticity(prm, dt, elastic);
     for (int c = 0; c < 4; ++c) substeps_block[c] += r.substeps[c];
   }
   for (int c = 0; c < 4; ++c) {
@@ -256,6 +262,9 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
       EXPECT_EQ(block.rhoD[d][c], swapped.rhoD[d][3 - c]) << "case " << c;
     }
   }
+  for (int d = 0; d < kSlipSystems; ++d)  // an elastic lane beside flowing ones: the same bits as among its likes
+    EXPECT_EQ(block.rhoD[d][1], elastic.rhoD[d][0]) << d;
+  EXPECT_GT(substeps_scalar[1], 50);       // immobilisation sub-steps the elastic lane
   EXPECT_EQ(substeps_scalar[0], 50);       // at rest: one sub-step a step
   EXPECT_GT(substeps_scalar[3], 5 * 50);  // the fast lane sub-steps while the others wait
   EXPECT_GT(std::fabs(one[3].w[8]), 1e-4);
