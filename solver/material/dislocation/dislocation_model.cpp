@@ -144,7 +144,15 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
       for (int d = 0; d < kSlipSystems; ++d)
         rDh[d] = max(p.rhoD[d] + 0.5 * h * r0.dD[d], Real(0)), rIh[d] = max(p.rhoI[d] + 0.5 * h * r0.dI[d], Real(0));
       strain_at(t + 0.5 * h, em);
-      r = slip_rates(prm, p, b, ct, B, em, wh, rDh, rIh);
+      // a step that stays below the threshold only moves the densities: its lanes keep the start's rates (whether
+      // or not their block-mates flow, so a particle's result does not depend on its lane)
+      r = r0;
+      if (any(active && !elastic)) {
+        const Rates<Real> rm = slip_rates(prm, p, b, ct, B, em, wh, rDh, rIh);
+        for (int k = 0; k < 9; ++k) r.wdot[k] = select(elastic, r0.wdot[k], rm.wdot[k]);
+        for (int d = 0; d < kSlipSystems; ++d)
+          r.dD[d] = select(elastic, r0.dD[d], rm.dD[d]), r.dI[d] = select(elastic, r0.dI[d], rm.dI[d]);
+      }
       const Real hm = limit(r, ee, h);
       if (pass == 1 || !any(hm < h)) break;
       h = hm;
