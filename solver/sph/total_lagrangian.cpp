@@ -55,13 +55,13 @@ struct PairDamping {
     const double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2], r = std::sqrt(r2);
     const double va = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
     fv[0] = fv[1] = fv[2] = 0;
-    if (va < 0 && r > 0) {
-      const double theta = -h * va / (r2 + eps2);
-      const double Theta = theta * (alpha * (p.c[i] + p.c[j]) + 2 * beta * theta) / (p.rho[i] + p.rho[j]);
-      // the reference kernel's gradient magnitude |f(R)| R along the current direction dx / r
+    const double theta = r > 0 ? -h * va / (r2 + eps2) : 0.0;
+    // (34)'s force for the pair's Theta, with the reference kernel's gradient magnitude |f(R)| R along dx / r
+    const auto viscous = [&](double Theta) {
       const double f = fs * rp.f[k] * R / r;
       for (int c = 0; c < 3; ++c) fv[c] -= m * m * f * Theta * dx[c];
-    }
+    };
+    if (va < 0 && r > 0) viscous(theta * (alpha * (p.c[i] + p.c[j]) + 2 * beta * theta) / (p.rho[i] + p.rho[j]));
     if (hg > 0 && r > 0) {
       // (45): the separation the two particles' F predict, (F_i + F_j) X_ji / 2, against the one they have (x_ji)
       double delta = 0, err2 = 0;
@@ -75,13 +75,8 @@ struct PairDamping {
       if (plastic && (plastic[i] > 0 || plastic[j] > 0)) {
         // (45b): a stiffness scaled by the bulk modulus would resist the plastic flow itself; a viscosity on the
         // error's growth damps the mode and leaves the flow to the stress
-        if (va * delta < 0) {
-          const double eps = std::sqrt(err2) / R;  // no floor (LAMMPS' 0.05): zero on a linear motion
-          const double theta = -h * va / (r2 + eps2);
-          const double Theta = eps * hg * theta * (p.c[i] + p.c[j]) / (p.rho[i] + p.rho[j]);
-          const double f = fs * rp.f[k] * R / r;
-          for (int c = 0; c < 3; ++c) fv[c] -= m * m * f * Theta * dx[c];
-        }
+        const double eps = std::sqrt(err2) / R;  // no floor (LAMMPS' 0.05): zero on a linear motion
+        if (va * delta < 0) viscous(eps * hg * theta * (p.c[i] + p.c[j]) / (p.rho[i] + p.rho[j]));
         return;
       }
       const double K = 0.5 * (p.rho[i] * p.c[i] * p.c[i] + p.rho[j] * p.c[j] * p.c[j]);
@@ -196,9 +191,9 @@ void tl_plastic_flags(const Particles& p, Rates& out) {
   if (p.w[0].empty()) return;  // an elastic material: never plastic
 #pragma omp parallel for schedule(static)
   for (std::size_t i = p.first; i < p.last; ++i) {
-    double ww = 0;
-    for (int k = 0; k < 9; ++k) ww += p.w[k][i] * p.w[k][i];
-    out.tl_plastic[i] = 2.0 / 3.0 * ww > 1e-6 ? 1.0 : 0.0;
+    double w[9];
+    load(p.w, i, w);
+    out.tl_plastic[i] = material::von_mises_strain(w) > 1e-3 ? 1.0 : 0.0;
   }
 }
 

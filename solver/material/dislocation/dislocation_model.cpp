@@ -19,9 +19,17 @@ Real shear_modulus(const Real& K, double mu) {
   return 1.5 * K * (1 - 2 * mu) / (1 + mu);
 }
 
+namespace {
+// eq. (7): S = 2G (e - w)
+template <class Real>
+void deviator(const Real& G, const Real* e, const Real* w, Real* S) {
+  for (int k = 0; k < 9; ++k) S[k] = 2 * G * (e[k] - w[k]);
+}
+}  // namespace
+
 template <class Real>
 void stress_deviator(const MaterialPointT<Real>& p, Real* S) {
-  for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (p.e[k] - p.w[k]);
+  deviator(p.G, p.e, p.w, S);
 }
 
 namespace {
@@ -46,7 +54,7 @@ Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>&
   using simd::copysign, simd::fabs, simd::sqrt;
   Rates<Real> r;
   Real S[9];
-  for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (e[k] - w[k]);
+  deviator(p.G, e, w, S);
   const Real threshold = slip_threshold(prm, p.G, b, rI);
   for (int d = 0; d < kSlipSystems; ++d) {
     const Real F = b * ddot(p.M[d], S);  // (17)
@@ -70,7 +78,7 @@ template <class Real>
 Mask<Real> below_threshold(const DislocationParams& prm, const MaterialPointT<Real>& p, const Real& b, const Real* e) {
   using std::fabs, simd::fabs;
   Real S[9];
-  for (int k = 0; k < 9; ++k) S[k] = 2 * p.G * (e[k] - p.w[k]);
+  deviator(p.G, e, p.w, S);
   const Real threshold = slip_threshold(prm, p.G, b, p.rhoI);
   Mask<Real> below(true);
   for (int d = 0; d < kSlipSystems; ++d) below = below && !(fabs(b * ddot(p.M[d], S)) > threshold);
@@ -104,7 +112,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
   Real erate = 0;
   for (int k = 0; k < 9; ++k) erate += (e_end[k] - p.e0[k]) * (e_end[k] - p.e0[k]);
   erate = sqrt(erate) / dt;
-  // the largest h (up to h0) whose increments at rates r stay within the fractions
+  // the largest h (up to the given one) whose increments at rates r stay within the fractions
   const auto limit = [&](const Rates<Real>& r, const Real& ee, Real h) {
     Real wr = 0;
     for (int k = 0; k < 9; ++k) wr += r.wdot[k] * r.wdot[k];
