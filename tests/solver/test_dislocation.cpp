@@ -131,6 +131,45 @@ TEST(DislocationModel, StableWhenTheStepIsFarLongerThanRelaxation) {
   EXPECT_NEAR(big, small, 0.1 * small);
 }
 
+TEST(DislocationModel, FlowStressDoesNotDependOnTheGlobalStep) {
+  // The solver's step carries up to about the yield strain at the impact face (1e5 /s at 4e-8 s); the
+  // sub-steps must give the flow stress of a step short enough to resolve yield (model.md §4.3). A step that
+  // starts elastic and is taken whole ends unrelaxed above yield (bench/results/material/dislocation_substeps.md).
+  auto stress_at = [](double rate, double dt, double strain) {
+    DislocationParams prm;
+    prm.rhoI0_per_system = false;
+    MaterialPoint p;
+    p.rho = 8930, p.T = 300, p.G = shear_modulus(140e9, prm.poisson);
+    double Q[9];
+    random_rotation(3, 0, Q);
+    const auto& s = fcc_slip_systems();
+    for (int d = 0; d < kSlipSystems; ++d) {
+      p.rhoD[d] = prm.rhoD0, p.rhoI[d] = prm.rhoI0 / kSlipSystems;
+      double QM[9], Qt[9];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
+      matmul(Q, s.M0[d].data(), QM);
+      matmul(QM, Qt, p.M[d]);
+    }
+    const long steps = std::lround(strain / (rate * dt));
+    for (long k = 1; k <= steps; ++k) {
+      const double eps = rate * dt * k;
+      const double e[9] = {eps / 2, 0, 0, 0, eps / 2, 0, 0, 0, -eps};
+      for (int q = 0; q < 9; ++q) p.e0[q] = p.e[q], p.e[q] = e[q];
+      EXPECT_TRUE(advance_plasticity(prm, dt, p).converged);
+    }
+    double S[9];
+    stress_deviator(p, S);
+    return von_mises(S);
+  };
+  for (double rate : {1e4, 1e5, 1e6}) {
+    const double coarse = stress_at(rate, 4e-8, 0.08), fine = stress_at(rate, 1e-5 / rate, 0.08);
+    std::printf("[ measured ] %.0e /s: von Mises stress at 8 %% strain %.1f MPa with steps of 4e-8 s, %.1f MPa with "
+                "steps of 1e-5 strain\n", rate, coarse / 1e6, fine / 1e6);
+    EXPECT_NEAR(coarse, fine, 0.01 * fine) << rate << " /s";
+  }
+}
+
 TEST(DislocationModel, PlasticWorkIsTheElasticEnergyItReleases) {
   // held at a fixed strain beyond yield the point relaxes: the work it reports as heat and stored energy must be
   // the drop of the elastic energy G |e - w|^2 (to round-off, at any sub-step size), or the energy budget gains

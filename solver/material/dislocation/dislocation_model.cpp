@@ -33,6 +33,14 @@ void stress_deviator(const MaterialPointT<Real>& p, Real* S) {
 }
 
 namespace {
+// S : M for two symmetric tensors, from their upper triangles (S and every M_d are symmetric; the stress
+// deviator and the slip rates are the kernel's hottest products)
+template <class Real>
+Real ddot_symmetric(const Real* a, const Real* b) {
+  return a[0] * b[0] + a[4] * b[4] + a[8] * b[8] + 2 * (a[1] * b[1] + a[2] * b[2] + a[5] * b[5]);
+}
+constexpr int kUpper[6] = {0, 1, 2, 4, 5, 8};
+
 template <class Real>
 struct Rates {
   Real wdot[9] = {}, dD[kSlipSystems] = {}, dI[kSlipSystems] = {};
@@ -56,13 +64,18 @@ Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>&
   Real S[9];
   deviator(p.G, e, w, S);
   const Real threshold = slip_threshold(prm, p.G, b, rI);
+  Real F[kSlipSystems], Feff[kSlipSystems], zeta[kSlipSystems], u[kSlipSystems];
   for (int d = 0; d < kSlipSystems; ++d) {
-    const Real F = b * ddot(p.M[d], S);  // (17)
-    const Real Feff = select(fabs(F) > threshold, F - copysign(threshold, F), Real(0));  // (15)
-    const Real V = ct * dislocation_velocity_ratio(Real(Feff / (ct * B)));               // (14)
+    F[d] = b * ddot_symmetric(p.M[d], S);                                                     // (17)
+    Feff[d] = select(fabs(F[d]) > threshold, F[d] - copysign(threshold, F[d]), Real(0));  // (15)
+    zeta[d] = Feff[d] / (ct * B);
+  }
+  dislocation_velocity_ratios<kSlipSystems>(zeta, u);  // (14)
+  for (int d = 0; d < kSlipSystems; ++d) {
+    const Real V = ct * u[d];
     const Real bDV = b * rD[d] * V;
-    for (int k = 0; k < 9; ++k) r.wdot[k] += bDV * p.M[d][k];  // (10)
-    const Real Fmult = prm.multiplication_effective_force ? Feff : F;
+    for (int k : kUpper) r.wdot[k] += bDV * p.M[d][k];  // (10)
+    const Real Fmult = prm.multiplication_effective_force ? Feff[d] : F[d];
     const Real QD = prm.k_D * b * rD[d] * fabs(Fmult * V);  // (22): F and V share a sign
     const Real QI = select(rD[d] > prm.rho_free, prm.V_I * (rD[d] - prm.rho_free) * sqrt(rI[d]), Real(0));  // (23)
     const Real QA = 2 * prm.k_A * b * fabs(V) * rD[d] * rD[d];  // (24)
@@ -70,6 +83,7 @@ Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>&
     r.dD[d] = QD - QI - QA - QAI - rD[d] * p.divv;              // (20)
     r.dI[d] = QI - QAI - rI[d] * p.divv;                        // (21)
   }
+  r.wdot[3] = r.wdot[1], r.wdot[6] = r.wdot[2], r.wdot[7] = r.wdot[5];
   return r;
 }
 
@@ -81,7 +95,7 @@ Mask<Real> below_threshold(const DislocationParams& prm, const MaterialPointT<Re
   deviator(p.G, e, p.w, S);
   const Real threshold = slip_threshold(prm, p.G, b, p.rhoI);
   Mask<Real> below(true);
-  for (int d = 0; d < kSlipSystems; ++d) below = below && !(fabs(b * ddot(p.M[d], S)) > threshold);
+  for (int d = 0; d < kSlipSystems; ++d) below = below && !(fabs(b * ddot_symmetric(p.M[d], S)) > threshold);
   return below;
 }
 }  // namespace
