@@ -7,7 +7,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(annsph_solver STATIC
   measure/footprint.cpp measure/face_check.cpp measure/shot_shape.cpp
   sph/particles.cpp sph/total_lagrangian.cpp sph/bulk_viscosity.cpp sph/viscosity_reconstruction.cpp sph/memory_estimate.cpp sph/kernel_normalisation.cpp sph/rod_geometry.cpp
-  material/material.cpp material/elastic.cpp material/j2.cpp material/j2_config.cpp material/material_config.cpp
+  material/material.cpp material/elastic_vtable.cpp material/j2_vtable.cpp material/j2_config.cpp material/material_config.cpp
   material/dislocation/slip_systems.cpp material/dislocation/dislocation_config.cpp material/dislocation/dislocation_material_vtable.cpp
   material/eos/solver_eos.cpp material/eos/eos_config.cpp
   parallel/partition.cpp parallel/exact_sum.cpp parallel/comm.cpp parallel/halo.cpp parallel/migrate.cpp run/simulation_parallel.cpp
@@ -22,10 +22,10 @@ set_source_files_properties(sph/rates.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 target_include_directories(annsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(annsph_solver PUBLIC annsph_eos annsph_hdf5_mpi OpenMP::OpenMP_CXX MPI::MPI_CXX)
-# The hot kernels (neighbour search, pair sums, the dislocation model and its particle loop),
-# once per ISA level (cmake/annsph_isa.cmake).
+# The hot kernels (neighbour search, pair sums, the material models' particle loops), once per
+# ISA level (cmake/annsph_isa.cmake).
 annsph_isa_kernels(annsph_solver
-  SOURCES sph/neighbour_list.cpp sph/rates.cpp
+  SOURCES sph/neighbour_list.cpp sph/rates.cpp material/elastic.cpp material/j2.cpp
           material/dislocation/dislocation_model.cpp material/dislocation/dislocation_material.cpp
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} LINK annsph_eos annsph_hdf5_mpi OpenMP::OpenMP_CXX MPI::MPI_CXX)
 

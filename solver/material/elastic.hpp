@@ -12,7 +12,9 @@ struct ElasticParams {
 class Elastic : public Material {
  public:
   explicit Elastic(ElasticParams prm) : poisson_(prm.poisson), fixed_G_(prm.fixed_G) {}
-  std::string name() const override { return "elastic"; }
+  // Defined out of line (elastic_vtable.cpp), so the vtable is emitted outside the per-ISA kernel
+  // source elastic.cpp and calls through it dispatch.
+  std::string name() const override;
   void initialise(sph::Particles&, std::uint64_t) override {}
   StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) override;
 

@@ -1,22 +1,31 @@
 #include "j2.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "simd/simd.hpp"
 #include "tensor3.hpp"
 
 namespace annsph::material {
 
-double j2_radial_return(const J2Params& prm, const double* e, double* w, double& ep, double* S) {
+using simd::any, simd::kLanes, simd::load, simd::Mask, simd::RealV, simd::select, simd::store;
+
+template <class Real>
+Real j2_radial_return(const J2Params& prm, const Real* e, Real* w, Real& ep, Real* S) {
+  using std::sqrt, simd::sqrt;
   const double G = prm.shear_modulus();
   for (int k = 0; k < 9; ++k) S[k] = 2 * G * (e[k] - w[k]);
-  const double seq = von_mises(S);
-  const double Y = prm.yield + prm.hardening * ep;
-  if (seq <= Y) return 0.0;
-  const double dep = (seq - Y) / (3 * G + prm.hardening);
-  const double scale = 1 - 3 * G * dep / seq;
-  double work = 0;
+  const Real seq = sqrt(1.5 * ddot(S, S));  // von Mises stress
+  const Real Y = prm.yield + prm.hardening * ep;
+  const Mask<Real> plastic = seq > Y;
+  if (!any(plastic)) return Real(0);
+  // an elastic lane beside plastic ones gets dep = 0: w, S and ep keep their bits, the work is 0
+  const Real s = select(plastic, seq, Real(1));
+  const Real dep = select(plastic, (s - Y) / (3 * G + prm.hardening), Real(0));
+  const Real scale = 1 - 3 * G * dep / s;
+  Real work = 0;
   for (int k = 0; k < 9; ++k) {
-    const double dw = 1.5 * dep * S[k] / seq;  // flow along the trial deviator
+    const Real dw = 1.5 * dep * S[k] / s;  // flow along the trial deviator
     w[k] += dw;
     S[k] *= scale;
     work += S[k] * dw;
@@ -25,18 +34,29 @@ double j2_radial_return(const J2Params& prm, const double* e, double* w, double&
   return work;
 }
 
+// kLanes consecutive particles at a time; the last block of a rank's range may be partial.
 StepStats J2::update(sph::Particles& p, const sph::Tensor& L, double dt) {
+  const std::size_t blocks = (p.last - p.first + kLanes - 1) / kLanes;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = p.first; i < p.last; ++i) {
-    advance_strain_and_rotate(p, L, dt, i);
-    double e[9], w[9], S[9];
-    const double tr = (p.u[0][i] + p.u[4][i] + p.u[8][i]) / 3;
-    for (int k = 0; k < 9; ++k) e[k] = p.u[k][i] - (k % 4 == 0 ? tr : 0.0), w[k] = p.w[k][i];
-    const double work = j2_radial_return(prm_, e, w, ep_[i], S);
-    for (int k = 0; k < 9; ++k) p.w[k][i] = w[k], p.S[k][i] = S[k];
-    p.wdot_work[i] = prm_.heating_fraction * work / (p.rho[i] * dt);
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const std::size_t i = p.first + blk * kLanes;
+    const int n = static_cast<int>(std::min<std::size_t>(kLanes, p.last - i));
+    const auto ld = [&](const sph::Field& f) { return load(f, i, n); };
+    RealV u[9], w[9], Li[9], e[9], S[9];
+    for (int k = 0; k < 9; ++k) u[k] = ld(p.u[k]), w[k] = ld(p.w[k]), Li[k] = ld(L[k]);
+    corotate_strains(u, w, Li, dt);  // (5), (9)
+    const RealV tr = (u[0] + u[4] + u[8]) / 3;
+    for (int k = 0; k < 9; ++k) e[k] = k % 4 == 0 ? u[k] - tr : u[k];
+    RealV ep = ld(ep_);
+    const RealV work = j2_radial_return(prm_, e, w, ep, S);
+    for (int k = 0; k < 9; ++k) store(p.u[k], i, n, u[k]), store(p.w[k], i, n, w[k]), store(p.S[k], i, n, S[k]);
+    store(ep_, i, n, ep);
+    store(p.wdot_work, i, n, prm_.heating_fraction * work / (ld(p.rho) * dt));
   }
   return {};
 }
+
+template double j2_radial_return(const J2Params&, const double*, double*, double&, double*);
+template RealV j2_radial_return(const J2Params&, const RealV*, RealV*, RealV&, RealV*);
 
 }  // namespace annsph::material

@@ -16,14 +16,18 @@ struct J2Params {
 
 // One radial return on the deviatoric strain e = dev(u) with plastic strain w (both updated in
 // place, w gaining the increment) and equivalent plastic strain ep. Returns the plastic work
-// density of the step (J/m^3) and writes S.
-double j2_radial_return(const J2Params& prm, const double* e, double* w, double& ep, double* S);
+// density of the step (J/m^3) and writes S. Real: double (one particle), or RealV for kLanes
+// particles side by side (solver/simd/simd.hpp); a lane gives the bits it gives alone.
+template <class Real>
+Real j2_radial_return(const J2Params& prm, const Real* e, Real* w, Real& ep, Real* S);
 
 class J2 : public Material {
  public:
   explicit J2(J2Params prm) : prm_(prm) {}
+  // Defined out of line (j2_vtable.cpp) as the class's first such virtual, so the vtable is
+  // emitted outside the per-ISA kernel source j2.cpp and calls through it dispatch.
+  std::string name() const override;
   double heat_fraction() const override { return prm_.heating_fraction; }
-  std::string name() const override { return "j2"; }
   void initialise(sph::Particles& p, std::uint64_t) override { ep_.assign(p.n, 0.0); }
   StepStats update(sph::Particles& p, const sph::Tensor& L, double dt) override;
   std::vector<sph::Field*> state() override { return {&ep_}; }

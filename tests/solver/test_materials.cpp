@@ -5,6 +5,7 @@
 #include "material/elastic.hpp"
 #include "material/j2.hpp"
 #include "material/tensor3.hpp"
+#include "simd/simd.hpp"
 
 using namespace annsph;
 using namespace annsph::material;
@@ -75,4 +76,55 @@ TEST(J2, UniaxialStrainFollowsTheAnalyticElasticPlasticPath) {
     EXPECT_NEAR(S[8] - S[0], seq, 1e-6 * seq);  // axial minus lateral deviator = flow stress
   }
   EXPECT_NEAR(ep, (2 * G * eps_max - von_mises(S)) / (3 * G), 1e-9);
+}
+
+// The solver runs the return kLanes particles at a time (solver/simd/simd.hpp): each lane must give
+// what the one-particle return gives, and not depend on its neighbours in the block.
+TEST(J2, VectorLanesMatchTheScalarReturnAndEachOther) {
+  using simd::RealV;
+  J2Params prm;
+  // per lane: at rest, elastic, yielding on the way, far beyond yield; each loaded along its own path
+  const double rate[4] = {0, 0.02, 0.5, 4};
+  double w1[4][9] = {}, ep1[4] = {}, S1[4][9];
+  RealV w[9], ws[9], we[9], ep = 0, eps_ = 0, epe = 0, S[9], Ss[9], Se[9];  // block, swapped lanes, lane 1 everywhere
+  for (int k = 0; k < 9; ++k) w[k] = ws[k] = we[k] = 0;
+  double work1[4] = {}, workv[4] = {};
+  auto strain = [&](int c, int step, int k) {
+    const double a = rate[c] * 1e-4 * step;
+    const double e[9] = {-a, 0.3 * a, 0, 0.3 * a, -0.5 * a, 0.2 * a * c, 0, 0.2 * a * c, 1.5 * a};
+    return e[k];
+  };
+  for (int step = 1; step <= 200; ++step) {
+    for (int c = 0; c < 4; ++c) {
+      double e[9];
+      for (int k = 0; k < 9; ++k) e[k] = strain(c, step, k);
+      work1[c] += j2_radial_return(prm, e, w1[c], ep1[c], S1[c]);
+    }
+    RealV e[9], es[9], ee[9];
+    for (int k = 0; k < 9; ++k) {
+      e[k] = RealV([&](auto l) { return strain(l, step, k); });
+      es[k] = RealV([&](auto l) { return strain(3 - l, step, k); });
+      ee[k] = RealV([&](auto) { return strain(1, step, k); });
+    }
+    const RealV wv = j2_radial_return(prm, e, w, ep, S);
+    for (int c = 0; c < 4; ++c) workv[c] += wv[c];
+    j2_radial_return(prm, es, ws, eps_, Ss);
+    j2_radial_return(prm, ee, we, epe, Se);
+  }
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_NEAR(ep[c], ep1[c], 1e-14) << "lane " << c;
+    EXPECT_NEAR(workv[c], work1[c], 1e-12 * (1 + std::fabs(work1[c]))) << "lane " << c;
+    EXPECT_EQ(ep[c], eps_[3 - c]) << "lane " << c;  // bit for bit, whatever the lane
+    for (int k = 0; k < 9; ++k) {
+      EXPECT_NEAR(S[k][c], S1[c][k], 1e-12 * prm.yield) << "lane " << c;
+      EXPECT_NEAR(w[k][c], w1[c][k], 1e-14) << "lane " << c;
+      EXPECT_EQ(S[k][c], Ss[k][3 - c]) << "lane " << c;
+      EXPECT_EQ(w[k][c], ws[k][3 - c]) << "lane " << c;
+    }
+  }
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(S[k][1], Se[k][0]) << k;  // an elastic lane beside flowing ones
+  EXPECT_EQ(ep1[0], 0);
+  EXPECT_EQ(ep1[1], 0);  // lane 1 stays elastic: 2G |e| stays below the yield stress
+  EXPECT_GT(ep1[2], 0);
+  EXPECT_GT(ep1[3], 5 * ep1[2]);
 }
