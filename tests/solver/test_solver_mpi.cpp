@@ -105,7 +105,9 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
     EXPECT_GT(dist.neighbour_builds(), 2) << "the halo must be re-planned during the run";
     const auto& p = dist.particles();  // a rank stores its slab and its halo window, not the rod
     EXPECT_LE(p.last - p.first + p.halo.size(), p.n);
-    if (world().size() > 1) EXPECT_LT(p.n, p.total);
+    if (world().size() > 1) {
+      EXPECT_LT(p.n, p.total);
+    }
     EXPECT_EQ(world().sum(static_cast<long>(p.last - p.first)), static_cast<long>(p.total));
     EXPECT_EQ(dist.neighbour_builds(), one.neighbour_builds());
     EXPECT_EQ(dist.plastic_substeps(), one.plastic_substeps());
@@ -133,7 +135,9 @@ TEST(Decomposition, EachRankPlacesOnlyItsSlabAndStartsInTheOneRankState) {
     const auto& q = one.particles();
     const parallel::Range mine = dist.partition()[world().rank()];
     EXPECT_EQ(dist.placed(), mine.size());
-    if (world().size() > 1) EXPECT_LT(dist.placed(), p.total);
+    if (world().size() > 1) {
+      EXPECT_LT(dist.placed(), p.total);
+    }
     EXPECT_EQ(p.global(p.first), mine.first);
     EXPECT_EQ(p.global(p.last), mine.last);
     EXPECT_EQ(p.n, p.last - p.first + p.halo.size());  // slab and halo only
@@ -192,13 +196,17 @@ TEST(Decomposition, HandingParticlesToOtherRanksMidRunChangesNothing) {
       std::vector<double> cost(world().size(), 1.0);
       cost[0] = s == 30 ? 4.0 : 0.25;
       dist.repartition(parallel::balanced_partition(parallel::block_partition(n, world().size()), cost));
-      if (world().size() > 1) EXPECT_NE(dist.partition()[0].size(), n / world().size());
+      if (world().size() > 1) {
+        EXPECT_NE(dist.partition()[0].size(), n / world().size());
+      }
     }
     EXPECT_FALSE(one.step().has_value() || dist.step().has_value());
   }
   // particles crossed slab boundaries point to point (every rank but one received some, or sent)
   const long moved = world().sum(static_cast<long>(dist.migrated()));
-  if (world().size() > 1) EXPECT_GT(moved, 0);
+  if (world().size() > 1) {
+    EXPECT_GT(moved, 0);
+  }
   EXPECT_EQ(mismatches(dist, one), 0);
   EXPECT_EQ(dist.energy_budget().total(), one.energy_budget().total());
 }
@@ -306,7 +314,9 @@ void expect_split_restarted_run_is_the_one_rank_run(const json& j, const std::st
   }
   EXPECT_EQ(b.steps(), one.steps());
   EXPECT_GT(b.neighbour_builds(), 1);
-  if (world().size() > 1) EXPECT_GT(world().sum(static_cast<long>(b.migrated())), 0);
+  if (world().size() > 1) {
+    EXPECT_GT(world().sum(static_cast<long>(b.migrated())), 0);
+  }
   EXPECT_EQ(mismatches(b, one), 0);
 }
 }  // namespace
@@ -374,7 +384,9 @@ TEST(Decomposition, TotalLagrangianSplitAndRestartedContinuesTheOneRankRun) {
     EXPECT_FALSE(b.step().has_value());
   }
   EXPECT_EQ(b.steps(), one.steps());
-  if (world().size() > 1) EXPECT_GT(world().sum(static_cast<long>(b.migrated())), 0);
+  if (world().size() > 1) {
+    EXPECT_GT(world().sum(static_cast<long>(b.migrated())), 0);
+  }
   EXPECT_EQ(mismatches(b, one), 0);
 }
 
