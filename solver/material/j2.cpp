@@ -17,7 +17,7 @@ Real j2_radial_return(const J2Params& prm, const Real* e, Real* w, Real& ep, Rea
   for (int k = 0; k < 9; ++k) S[k] = 2 * G * (e[k] - w[k]);
   const Real seq = sqrt(1.5 * ddot(S, S));  // von Mises stress
   const Real Y = prm.yield + prm.hardening * ep;
-  const Mask<Real> plastic = seq > Y;
+  const Mask<Real> plastic = !(seq <= Y);  // a NaN takes the plastic path and spreads, as a particle's own result
   if (!any(plastic)) return Real(0);
   // an elastic lane beside plastic ones gets dep = 0: w, S and ep keep their bits, the work is 0
   const Real s = select(plastic, seq, Real(1));

@@ -30,7 +30,8 @@ class Material {
   virtual std::vector<std::string> state_names() const { return {}; }
 };
 
-// Shared by all deviatoric models: u += dt [sym L + u R + R^T u] (5); w co-rotated (9).
+// One particle's u += dt [sym L + u R + R^T u] (5) and co-rotated w (9), as the models' vector loops do
+// them with corotate_strains (tensor3.hpp); for the tests and the scalar tools.
 void advance_strain_and_rotate(sph::Particles& p, const sph::Tensor& L, double dt, std::size_t i);
 
 }  // namespace annsph::material

@@ -25,6 +25,32 @@ TEST(DislocationVelocity, SatisfiesTheDragBalanceOverTwelveDecades) {
   EXPECT_EQ(dislocation_velocity_ratio(0), 0.0);
 }
 
+TEST(DislocationVelocity, TwelveDrivesSideBySideGiveTheBitsOfEachAlone) {
+  // the kernel solves a point's twelve slip systems in one iteration loop; each must get the bits of
+  // its own solve, whatever the other systems' drives (zero, tiny, large, far beyond 1e6, NaN)
+  const double pick[] = {0.0, -0.0, 1e-300, 3e-9, -0.02, 0.7, 1.0, -2.5, 9.0, 4e3, -2e6, 1e9, 1e40, -1e200};
+  constexpr int n = sizeof(pick) / sizeof(pick[0]);
+  RealV zeta[kSlipSystems], batch[kSlipSystems];
+  for (int d = 0; d < kSlipSystems; ++d) zeta[d] = RealV([&](auto l) { return pick[(5 * d + 3 * l) % n]; });
+  dislocation_velocity_ratios<kSlipSystems>(zeta, batch);
+  for (int d = 0; d < kSlipSystems; ++d) {
+    RealV alone;
+    dislocation_velocity_ratios<1>(&zeta[d], &alone);
+    for (int l = 0; l < kLanes; ++l) {
+      EXPECT_EQ(batch[d][l], alone[l]) << "system " << d << " lane " << l << " zeta " << zeta[d][l];
+      EXPECT_LT(std::fabs(batch[d][l]), 1.0);
+      EXPECT_EQ(std::signbit(batch[d][l]) && batch[d][l] != 0, zeta[d][l] < 0);
+    }
+  }
+  EXPECT_EQ(dislocation_velocity_ratio(1e300), 1.0 - 1e-16);  // capped, no overflow on the way
+  EXPECT_EQ(dislocation_velocity_ratio(-1e300), -(1.0 - 1e-16));
+  EXPECT_TRUE(std::isnan(dislocation_velocity_ratio(std::nan(""))));
+  RealV z = RealV([](auto l) { return l == 1 ? std::nan("") : 0.5; }), u;
+  dislocation_velocity_ratios<1>(&z, &u);
+  EXPECT_TRUE(std::isnan(u[1]));  // a NaN drive stays NaN in a vector too
+  EXPECT_EQ(u[0], dislocation_velocity_ratio(0.5));
+}
+
 TEST(SlipSystems, TwelveUnitSystemsWithBurgersInThePlane) {
   const auto& s = fcc_slip_systems();
   for (int d = 0; d < kSlipSystems; ++d) {

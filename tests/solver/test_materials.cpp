@@ -128,3 +128,85 @@ TEST(J2, VectorLanesMatchTheScalarReturnAndEachOther) {
   EXPECT_GT(ep1[2], 0);
   EXPECT_GT(ep1[3], 5 * ep1[2]);
 }
+
+// The solver's loop over a rank's range [first, last): a full block and a partial one, the halo on
+// either side untouched, each particle what the one-particle update gives it.
+TEST(J2, UpdateOfARankRangeMatchesTheOneParticleReturnAndLeavesTheHaloAlone) {
+  J2Params prm;
+  J2 j2(prm);
+  sph::Particles p;
+  p.resize(8);
+  j2.initialise(p, 0);
+  p.first = 1, p.last = 6;  // four particles in one block, one in the next; 0, 6 and 7 are halo
+  sph::Tensor L;
+  for (auto& f : L) f.assign(p.n, 0.0);
+  for (std::size_t i = 0; i < p.n; ++i) {
+    p.rho[i] = 8930;
+    const double a = 1e3 * (static_cast<double>(i) - 2.5);  // 1/s: elastic, yielding and flowing particles
+    const double Li[9] = {-a, 0.3 * a, 0, 0.1 * a, -a, 0.2 * a, 0, -0.2 * a, 2 * a};
+    for (int k = 0; k < 9; ++k) L[k][i] = Li[k], p.u[k][i] = 1e-4 * Li[k] / (1 + std::fabs(a)), p.S[k][i] = -7;
+    p.wdot_work[i] = -7;
+  }
+  const double dt = 5e-8;
+  struct One {
+    double u[9], w[9] = {}, S[9], ep = 0, work = 0;
+  } one[8];
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int k = 0; k < 9; ++k) one[i].u[k] = p.u[k][i];
+  for (int step = 0; step < 30; ++step) {
+    j2.update(p, L, dt);
+    for (std::size_t i = p.first; i < p.last; ++i) {
+      double Li[9], e[9];
+      for (int k = 0; k < 9; ++k) Li[k] = L[k][i];
+      corotate_strains(one[i].u, one[i].w, Li, dt);
+      const double tr = (one[i].u[0] + one[i].u[4] + one[i].u[8]) / 3;
+      for (int k = 0; k < 9; ++k) e[k] = k % 4 == 0 ? one[i].u[k] - tr : one[i].u[k];
+      one[i].work = j2_radial_return(prm, e, one[i].w, one[i].ep, one[i].S);
+    }
+  }
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const bool owned = i >= p.first && i < p.last;
+    for (int k = 0; k < 9; ++k) {
+      if (!owned) {
+        EXPECT_EQ(p.S[k][i], -7) << "halo particle " << i;
+        EXPECT_EQ(p.w[k][i], 0) << "halo particle " << i;
+        continue;
+      }
+      EXPECT_NEAR(p.S[k][i], one[i].S[k], 1e-9 * prm.yield) << "particle " << i << " component " << k;
+      EXPECT_NEAR(p.w[k][i], one[i].w[k], 1e-15) << "particle " << i;
+      EXPECT_NEAR(p.u[k][i], one[i].u[k], 1e-15) << "particle " << i;
+    }
+    if (!owned) {
+      EXPECT_EQ(p.wdot_work[i], -7);
+      EXPECT_EQ(j2.equivalent_plastic_strain()[i], 0);
+      continue;
+    }
+    EXPECT_NEAR(j2.equivalent_plastic_strain()[i], one[i].ep, 1e-15) << "particle " << i;
+    EXPECT_NEAR(p.wdot_work[i], prm.heating_fraction * one[i].work / (p.rho[i] * dt), 1e-9 * (1 + std::fabs(p.wdot_work[i])));
+  }
+  EXPECT_EQ(one[2].ep, 0);  // particle 2 (rate -500 /s) stays elastic
+  EXPECT_GT(one[5].ep, 0);  // particle 5 (rate 2.5e3 /s) flows
+}
+
+TEST(J2, ANaNStrainGivesANaNStateWhateverItsNeighbours) {
+  // a NaN must reach check_state through the particle's own state, not vanish in a block of elastic lanes
+  using simd::RealV;
+  J2Params prm;
+  const double nan = std::nan("");
+  for (double neighbour : {0.0, 0.05}) {  // the other lanes elastic, or plastic
+    RealV e[9], w[9], S[9], ep = 0;
+    for (int k = 0; k < 9; ++k) {
+      e[k] = RealV([&](auto l) { return l == 2 ? nan : (k == 8 ? neighbour : 0.0); });
+      w[k] = 0;
+    }
+    const RealV work = j2_radial_return(prm, e, w, ep, S);
+    EXPECT_TRUE(std::isnan(work[2])) << "neighbours " << neighbour;
+    EXPECT_TRUE(std::isnan(ep[2])) << "neighbours " << neighbour;
+    EXPECT_TRUE(std::isnan(w[0][2])) << "neighbours " << neighbour;
+    EXPECT_FALSE(std::isnan(ep[0])) << "neighbours " << neighbour;
+  }
+  double e[9] = {}, w[9] = {}, S[9], ep = 0;
+  e[8] = nan;
+  EXPECT_TRUE(std::isnan(j2_radial_return(prm, e, w, ep, S)));
+  EXPECT_TRUE(std::isnan(ep));
+}

@@ -33,6 +33,7 @@ struct DislocationParams {  // Table 1 (model.md §5.1), SI
 };
 
 // One material point (Real = double), or kLanes of them side by side (Real = RealV, solver/simd/simd.hpp).
+// e0, e, w and every M_d are symmetric: the model reads their upper triangles and keeps w symmetric.
 template <class Real>
 struct MaterialPointT {
   Real rho = 0, T = 0, divv = 0, G = 0;   // kg/m^3, K, 1/s, Pa
