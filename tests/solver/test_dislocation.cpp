@@ -70,25 +70,29 @@ TEST(SlipSystems, TwelveUnitSystemsWithBurgersInThePlane) {
 }
 
 namespace {
-// Isochoric uniaxial compression of one random grain at a constant rate, Table 1 parameters;
-// returns the von Mises stress at the requested plastic strains.
-std::vector<double> compress(DislocationParams prm, double rate, std::vector<double> at) {
+// One grain of copper at rest (8930 kg/m^3, 300 K, G from K = 140 GPa) in the random orientation
+// of the seed, with the densities rhoD and rhoI on every slip system.
+MaterialPoint one_grain(const DislocationParams& prm, std::uint64_t seed, double rhoD, double rhoI) {
   MaterialPoint p;
-  p.rho = 8930;
-  p.T = 300;
-  p.G = shear_modulus(140e9, prm.poisson);
-  const double rI = prm.rhoI0_per_system ? prm.rhoI0 : prm.rhoI0 / kSlipSystems;
-  double Q[9];
-  random_rotation(3, 0, Q);
+  p.rho = 8930, p.T = 300, p.G = shear_modulus(140e9, prm.poisson);
+  double Q[9], Qt[9];
+  random_rotation(seed, 0, Q);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
   const auto& s = fcc_slip_systems();
   for (int d = 0; d < kSlipSystems; ++d) {
-    p.rhoD[d] = prm.rhoD0, p.rhoI[d] = rI;
-    double QM[9], Qt[9];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
+    p.rhoD[d] = rhoD, p.rhoI[d] = rhoI;
+    double QM[9];
     matmul(Q, s.M0[d].data(), QM);
     matmul(QM, Qt, p.M[d]);
   }
+  return p;
+}
+
+// Isochoric uniaxial compression of one random grain at a constant rate, Table 1 parameters;
+// returns the von Mises stress at the requested plastic strains.
+std::vector<double> compress(DislocationParams prm, double rate, std::vector<double> at) {
+  MaterialPoint p = one_grain(prm, 3, prm.rhoD0, prm.rhoI0_per_system ? prm.rhoI0 : prm.rhoI0 / kSlipSystems);
   const double dt = 1e-8;
   std::vector<double> out;
   size_t next = 0;
@@ -164,19 +168,7 @@ TEST(DislocationModel, FlowStressDoesNotDependOnTheGlobalStep) {
   auto stress_at = [](double rate, double dt, double strain) {
     DislocationParams prm;
     prm.rhoI0_per_system = false;
-    MaterialPoint p;
-    p.rho = 8930, p.T = 300, p.G = shear_modulus(140e9, prm.poisson);
-    double Q[9];
-    random_rotation(3, 0, Q);
-    const auto& s = fcc_slip_systems();
-    for (int d = 0; d < kSlipSystems; ++d) {
-      p.rhoD[d] = prm.rhoD0, p.rhoI[d] = prm.rhoI0 / kSlipSystems;
-      double QM[9], Qt[9];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
-      matmul(Q, s.M0[d].data(), QM);
-      matmul(QM, Qt, p.M[d]);
-    }
+    MaterialPoint p = one_grain(prm, 3, prm.rhoD0, prm.rhoI0 / kSlipSystems);
     const long steps = std::lround(strain / (rate * dt));
     for (long k = 1; k <= steps; ++k) {
       const double eps = rate * dt * k;
@@ -203,19 +195,7 @@ TEST(DislocationModel, PlasticWorkIsTheElasticEnergyItReleases) {
   auto relax = [](double fraction) {
     DislocationParams prm;
     prm.substep_fraction = fraction;
-    MaterialPoint p;
-    p.rho = 8930, p.T = 300, p.G = shear_modulus(140e9, prm.poisson);
-    double Q[9];
-    random_rotation(5, 0, Q);
-    const auto& s = fcc_slip_systems();
-    for (int d = 0; d < kSlipSystems; ++d) {
-      p.rhoD[d] = 1e12, p.rhoI[d] = prm.rhoI0;
-      double QM[9], Qt[9];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) Qt[3 * i + j] = Q[3 * j + i];
-      matmul(Q, s.M0[d].data(), QM);
-      matmul(QM, Qt, p.M[d]);
-    }
+    MaterialPoint p = one_grain(prm, 5, 1e12, prm.rhoI0);
     const double eps = 0.03;
     const double e[9] = {eps / 2, 0, 0, 0, eps / 2, 0, 0, 0, -eps};
     for (int k = 0; k < 9; ++k) p.e0[k] = p.e[k] = e[k];
