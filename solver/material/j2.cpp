@@ -43,13 +43,12 @@ StepStats J2::update(sph::Particles& p, const sph::Tensor& L, double dt) {
     const int n = static_cast<int>(std::min<std::size_t>(kLanes, p.last - i));
     const auto ld = [&](const sph::Field& f) { return load(f, i, n); };
     RealV u[9], w[9], Li[9], e[9], S[9];
-    for (int k = 0; k < 9; ++k) u[k] = ld(p.u[k]), w[k] = ld(p.w[k]), Li[k] = ld(L[k]);
-    corotate_strains(u, w, Li, dt);  // (5), (9)
+    advance_strain_and_rotate(p, L, dt, i, n, u, w, Li);  // (5), (9)
     const RealV tr = (u[0] + u[4] + u[8]) / 3;
     for (int k = 0; k < 9; ++k) e[k] = k % 4 == 0 ? u[k] - tr : u[k];
     RealV ep = ld(ep_);
     const RealV work = j2_radial_return(prm_, e, w, ep, S);
-    for (int k = 0; k < 9; ++k) store(p.u[k], i, n, u[k]), store(p.w[k], i, n, w[k]), store(p.S[k], i, n, S[k]);
+    for (int k = 0; k < 9; ++k) store(p.w[k], i, n, w[k]), store(p.S[k], i, n, S[k]);
     store(ep_, i, n, ep);
     store(p.wdot_work, i, n, prm_.heating_fraction * work / (ld(p.rho) * dt));
   }

@@ -6,7 +6,9 @@
 #include <memory>
 #include <string>
 
+#include "../simd/simd.hpp"
 #include "../sph/particles.hpp"
+#include "tensor3.hpp"
 
 namespace annsph::material {
 
@@ -30,8 +32,17 @@ class Material {
   virtual std::vector<std::string> state_names() const { return {}; }
 };
 
-// One particle's u += dt [sym L + u R + R^T u] (5) and co-rotated w (9), as the models' vector loops do
-// them with corotate_strains (tensor3.hpp); for the tests and the scalar tools.
+// One particle's u += dt [sym L + u R + R^T u] (5) and co-rotated w (9), stored in p; for the tests and the
+// scalar tools.
 void advance_strain_and_rotate(sph::Particles& p, const sph::Tensor& L, double dt, std::size_t i);
+
+// The same for the particles [i, i + n) of a model's vector loop (n <= kLanes): u is stored in p; the step's
+// L and the co-rotated w, which the model flows and stores, are returned with u.
+inline void advance_strain_and_rotate(sph::Particles& p, const sph::Tensor& L, double dt, std::size_t i, int n,
+                                      simd::RealV* u, simd::RealV* w, simd::RealV* Li) {
+  for (int k = 0; k < 9; ++k) u[k] = simd::load(p.u[k], i, n), w[k] = simd::load(p.w[k], i, n), Li[k] = simd::load(L[k], i, n);
+  corotate_strains(u, w, Li, dt);
+  for (int k = 0; k < 9; ++k) simd::store(p.u[k], i, n, u[k]);
+}
 
 }  // namespace annsph::material

@@ -60,8 +60,8 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
     const int n = static_cast<int>(std::min<std::size_t>(kLanes, p.last - i));
     const auto ld = [&](const sph::Field& f) { return load(f, i, n); };
     RealV u[9], w[9], Li[9], Q[9];
-    for (int k = 0; k < 9; ++k) u[k] = ld(p.u[k]), w[k] = ld(p.w[k]), Li[k] = ld(L[k]), Q[k] = ld(Q_[k]);
-    corotate_strains(u, w, Li, dt);
+    advance_strain_and_rotate(p, L, dt, i, n, u, w, Li);  // (5), (9)
+    for (int k = 0; k < 9; ++k) Q[k] = ld(Q_[k]);
     {
       // the step's strain path starts from the start strain in the rotated frame, the frame w is now in:
       // u less this step's stretch increment dt D
@@ -72,7 +72,7 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
       for (int k = 0; k < 9; ++k) mp.e0[k] = k % 4 == 0 ? u0[k] - tr0 : u0[k];
     }
     rotate_orientation(Li, dt, Q);
-    for (int k = 0; k < 9; ++k) store(Q_[k], i, n, Q[k]), store(p.u[k], i, n, u[k]);
+    for (int k = 0; k < 9; ++k) store(Q_[k], i, n, Q[k]);
     mp.rho = ld(p.rho);
     mp.T = ld(p.T);
     mp.divv = Li[0] + Li[4] + Li[8];
