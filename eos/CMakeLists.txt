@@ -1,6 +1,7 @@
 # annsph_eos: the ANN EOS value type and its file format, and an analytic (linear) EOS beside it.
 add_library(annsph_eos STATIC
-  src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/inverse.cpp src/linear_eos.cpp src/hugoniot.cpp)
+  src/net_init.cpp src/annp_format.cpp src/sidecar.cpp src/inverse.cpp src/linear_eos.cpp src/hugoniot.cpp
+  src/ann_table_eos.cpp)
 target_include_directories(annsph_eos PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(annsph_eos PUBLIC annsph_common Eigen3::Eigen)
 # The hot kernels (the net's forward passes, the batched EOS), once per ISA level; position

@@ -5,7 +5,7 @@ target_include_directories(annsph_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 add_executable(test_eos
   eos/test_ann_net.cpp eos/test_ann_net_gradient.cpp eos/test_smooth_activation.cpp eos/test_annp_format.cpp eos/test_ann_eos.cpp eos/test_inverse.cpp
-  eos/test_eos_query.cpp eos/test_eos_table.cpp eos/test_eos_query_hostile.cpp)
+  eos/test_eos_query.cpp eos/test_eos_table.cpp eos/test_eos_query_hostile.cpp eos/test_ann_table_eos.cpp)
 target_link_libraries(test_eos PRIVATE annsph_eos annsph_hdf5 annsph_test_support GTest::gtest_main)
 target_compile_definitions(test_eos PRIVATE EOS_QUERY_EXE="$<TARGET_FILE:eos-query>")
 add_dependencies(test_eos eos-query)

@@ -2,6 +2,8 @@
 // batched, with and without derivatives. Single thread. Prints a table; --record FILE appends
 // it with machine and commit (bench/results/). --eos FILE times that file's net over its box
 // instead (the states eos-capi-bench and eos/python/bench_eos.py use, for a like-for-like comparison).
+// The last line is the net's bicubic table (AnnTableEos, --table-nodes per axis) on the same states,
+// with its largest error at the cell centres against the net.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include "annsph/common/isa.hpp"
 #include "annsph/common/provenance.hpp"
 #include "annsph/eos/ann_eos.hpp"
+#include "annsph/eos/ann_table_eos.hpp"
 #include "annsph/eos/net_init.hpp"
 
 using namespace annsph::eos;
@@ -20,12 +23,17 @@ using Clock = std::chrono::steady_clock;
 int main(int argc, char** argv) {
   std::string record, eos_path;
   long n = 1 << 20;
+  int table_nodes = 257;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--record" && i + 1 < argc) record = argv[++i];
     else if (a == "--n" && i + 1 < argc) n = std::stol(argv[++i]);
     else if (a == "--eos" && i + 1 < argc) eos_path = argv[++i];
-    else { std::fprintf(stderr, "usage: eos-bench [--n N] [--eos FILE] [--record FILE]\n"); return 2; }
+    else if (a == "--table-nodes" && i + 1 < argc) table_nodes = std::stoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: eos-bench [--n N] [--eos FILE] [--table-nodes N] [--record FILE]\n");
+      return 2;
+    }
   }
   try {
     (void)annsph::isa::active();
@@ -72,6 +80,9 @@ int main(int argc, char** argv) {
   const double batch_d = rate([&] {
     eos.evaluate(rho, E, {P, T, K, {}, d[0], d[1], d[2], d[3], d[4], d[5]});
   });
+  const AnnTableEos tab(eos, table_nodes, table_nodes);
+  const double tabled = rate([&] { tab.evaluate(rho, E, {P, T, K}); });
+  const std::array<double, 3> terr = tab.max_error();
   (void)sink;
   char table[1024];
   std::snprintf(table, sizeof table,
@@ -79,8 +90,10 @@ int main(int argc, char** argv) {
                 "  scalar              %8.2f M/s\n"
                 "  scalar + derivs     %8.2f M/s\n"
                 "  batched             %8.2f M/s\n"
-                "  batched + derivs    %8.2f M/s\n",
-                eos_path.empty() ? "random 2-16-16-16-16-3 net" : eos_path.c_str(), n, annsph::isa::describe().c_str(), scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6);
+                "  batched + derivs    %8.2f M/s\n"
+                "  table %4d x %-4d    %8.2f M/s   (error at cell centres / range: P %.1e, T %.1e, K %.1e)\n",
+                eos_path.empty() ? "random 2-16-16-16-16-3 net" : eos_path.c_str(), n, annsph::isa::describe().c_str(), scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6, table_nodes, table_nodes,
+                tabled / 1e6, terr[0], terr[1], terr[2]);
   std::fputs(table, stdout);
   if (!record.empty()) {
     std::ofstream out(record, std::ios::app);

@@ -65,15 +65,17 @@ using ChunkV = std::experimental::fixed_size_simd<double, kChunk>;
   using Arr = Eigen::Array<double, kBlock, 1>;
   Eigen::Map<Arr> zv(z);
   const Arr e = (-zv.abs()).exp();
-  const Arr inv = (1.0 + e).inverse();
-  const Arr s = (zv >= 0.0).select(inv, e * inv);
-  const Arr slope = kLeakySlope + (1.0 - kLeakySlope) * s;
-  for (int t = 0; t < nt; ++t)
-    for (int k = 0; k < kBlock; ++k) tan[t * kBlock + k] *= slope[k];
+  if (nt > 0 || sig) {  // sigma costs a division per neuron that a value-only call does not need
+    const Arr inv = (1.0 + e).inverse();
+    const Arr s = (zv >= 0.0).select(inv, e * inv);
+    const Arr slope = kLeakySlope + (1.0 - kLeakySlope) * s;
+    for (int t = 0; t < nt; ++t)
+      for (int k = 0; k < kBlock; ++k) tan[t * kBlock + k] *= slope[k];
+    if (sig) std::copy_n(s.data(), kBlock, sig);
+  }
   // log(1 + e) rather than log1p(e): Eigen vectorises log for doubles but not log1p, and with
   // e in (0, 1] the rounding of 1 + e costs at most 1.2e-16 in absolute terms
   zv = kLeakySlope * zv + (1.0 - kLeakySlope) * (zv.max(0.0) + (1.0 + e).log() - kLn2);
-  if (sig) std::copy_n(s.data(), kBlock, sig);
 }
 
 [[gnu::always_inline]] inline void sigmoid_block(double* __restrict z, double* __restrict tan, int nt) {

@@ -76,6 +76,7 @@ class Simulation {
   double initial_energy() const { return energy_.initial_total; }
   const RunStats& stats() const { return stats_; }
   long eos_out_of_range() const { return stats_.eos_out_of_range; }
+  std::string eos_evaluation() const { return eos_->evaluation(); }
   long plastic_substeps() const { return stats_.plastic_substeps; }
   long neighbour_builds() const { return stats_.neighbour_builds; }
   double peak_face_strain_rate() const { return stats_.peak_face_strain_rate; }

@@ -51,6 +51,7 @@ nlohmann::json shot_summary(run::Simulation& sim, const measure::ShotShape& shap
       {"steps", sim.steps()},
       {"particles", p.total},
       {"eos_out_of_range_queries", st.eos_out_of_range},
+      {"eos_evaluation", sim.eos_evaluation()},
       {"plasticity_substeps", st.plastic_substeps},
       {"neighbour_builds", st.neighbour_builds},
       {"wall_time_s", wall_s},

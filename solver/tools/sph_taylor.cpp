@@ -103,9 +103,11 @@ int run_cli(int argc, char** argv) {
     (void)isa::active();  // a refused ANNSPH_ISA stops the run before any output
     auto j = JsonReader::parse_file(scene_path);
     if (!eos_file.empty()) {
-      // an ANN EOS replaces the scene's, keeping its out-of-range policy
+      // an ANN EOS replaces the scene's, keeping its out-of-range policy and table
       nlohmann::json e = {{"type", "ann"}, {"file", std::filesystem::absolute(eos_file).string()}};
-      if (j.contains("eos") && j["eos"].is_object() && j["eos"].contains("policy")) e["policy"] = j["eos"]["policy"];
+      if (j.contains("eos") && j["eos"].is_object())
+        for (const char* k : {"policy", "table_nodes"})
+          if (j["eos"].contains(k)) e[k] = j["eos"][k];
       j["eos"] = e;
     }
     const scene::Scene s =
@@ -135,6 +137,7 @@ int run_cli(int argc, char** argv) {
                   sim.particles().total, material::name(s.material.model), material::name(s.eos.kind), std::string(run::name(s.integrator)).c_str(), s.cfl, comm.size(),
                   omp_get_max_threads());
     if (root) std::printf("sph-taylor: kernels for %s\n", isa::describe().c_str());
+    if (root) std::printf("sph-taylor: EOS evaluated by %s\n", sim.eos_evaluation().c_str());
     if (restart) {
       shot::resume_from_checkpoint(checkpoint, sim);
       if (root) std::printf("sph-taylor: resumed at t = %.3f us, step %ld\n", sim.time() * 1e6, sim.steps());

@@ -84,6 +84,7 @@ json with(json j, const std::string& pointer, const json& v) {
 }
 
 const json kJ2 = {{"model", "j2"}};
+const json kAnnEos = {{"type", "ann"}, {"file", ANNSPH_SOURCE_DIR "/pipelines/eos/Cu.EOS.ANNp"}, {"policy", "clamp"}};
 const json kElastic = {{"model", "elastic"}};
 
 std::vector<Case> documented_keys() {
@@ -108,6 +109,11 @@ std::vector<Case> documented_keys() {
       {"/material/dislocation/A_I", 5.0, {{"/material", kElastic}}},
       {"/eos/type", "ann"},
       {"/eos/policy", "clamp"},  // not a key of the linear EOS: refused
+      {"/eos/table_nodes", 0, {{"/eos", kAnnEos}}},   // the net itself instead of its table
+      {"/eos/table_nodes", 17, {{"/eos", kAnnEos}}},  // a coarser table
+      {"/eos/table_nodes", 1, {{"/eos", kAnnEos}}},   // refused
+      {"/eos/table_nodes", 5000, {{"/eos", kAnnEos}}},  // refused
+      {"/eos/table_nodes", 17},  // not a key of the linear EOS: refused
       {"/eos/rho0_kg_m3", 8900},
       {"/eos/K0_Pa", 130e9},
       {"/eos/cv_J_kgK", 400},

@@ -254,11 +254,14 @@ TEST(Decomposition, BalancedPartitionCutsAtEqualCost) {
 }
 
 TEST(Decomposition, AnnEosGivesTheSameStatesOnAnySlab) {
-  auto j = small_scene("dislocation", 150, "leapfrog");
-  j["eos"] = {{"type", "ann"}, {"file", ANNSPH_SHIPPED_EOS}, {"policy", "clamp"}};
-  run::Simulation one(make(j)), dist(make(j), world());
-  for (int s = 0; s < 60; ++s) EXPECT_FALSE(one.step().has_value() || dist.step().has_value());
-  EXPECT_EQ(mismatches(dist, one), 0);
+  for (const int table_nodes : {257, 0}) {  // its table (the default) and the net itself
+    SCOPED_TRACE(table_nodes);
+    auto j = small_scene("dislocation", 150, "leapfrog");
+    j["eos"] = {{"type", "ann"}, {"file", ANNSPH_SHIPPED_EOS}, {"policy", "clamp"}, {"table_nodes", table_nodes}};
+    run::Simulation one(make(j)), dist(make(j), world());
+    for (int s = 0; s < 60; ++s) EXPECT_FALSE(one.step().has_value() || dist.step().has_value());
+    EXPECT_EQ(mismatches(dist, one), 0);
+  }
 }
 
 // The scene run on all ranks for some steps and checkpointed to file, every rank past the write on return.

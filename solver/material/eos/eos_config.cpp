@@ -7,7 +7,7 @@ namespace annsph::material {
 namespace fs = std::filesystem;
 
 AnnEosConfig parse_ann_eos(const JsonReader& e, const std::string& base_dir) {
-  e.reject_unknown({"type", "file", "policy"});
+  e.reject_unknown({"type", "file", "policy", "table_nodes"});
   AnnEosConfig c;
   const fs::path f = e.string("file");
   const fs::path full = f.is_absolute() ? f : fs::path(base_dir) / f;
@@ -15,6 +15,8 @@ AnnEosConfig parse_ann_eos(const JsonReader& e, const std::string& base_dir) {
   if (!fs::is_regular_file(full, ec)) e.fail("file", "an existing EOS file (relative paths are relative to the scene)");
   c.file = full.lexically_normal().string();
   c.policy = eos::parse_range_policy(e.one_of("policy", {"error", "warn", "clamp"}, "warn"));
+  c.table_nodes = static_cast<int>(e.integer("table_nodes", 0, 4097, c.table_nodes));
+  if (c.table_nodes == 1) e.fail("table_nodes", "0 (evaluate the net) or 2 ... 4097 nodes per axis");
   return c;
 }
 
@@ -38,7 +40,8 @@ EosConfig parse_eos(const JsonReader& e, const std::string& base_dir) {
 const char* name(EosKind k) { return k == EosKind::ann ? "ann" : "linear"; }
 
 std::unique_ptr<SolverEos> make_solver_eos(const EosConfig& c, double T0) {
-  if (c.kind == EosKind::ann) return std::make_unique<AnnSolverEos>(eos::AnnEos::load(c.ann.file), c.ann.policy);
+  if (c.kind == EosKind::ann)
+    return std::make_unique<AnnSolverEos>(eos::AnnEos::load(c.ann.file), c.ann.policy, c.ann.table_nodes);
   return std::make_unique<LinearSolverEos>(eos::LinearEos(c.linear, T0));
 }
 

@@ -14,6 +14,8 @@ enum class EosKind { ann, linear };
 struct AnnEosConfig {
   std::string file;                                // resolved relative to the scene file
   eos::RangePolicy policy = eos::RangePolicy::Warn;  // outside the training box: error | warn | clamp
+  // > 0: evaluate the net's bicubic table with this many nodes per axis inside the box, 0: the net (model.md §7.7)
+  int table_nodes = 257;
 };
 
 struct EosConfig {
@@ -22,7 +24,7 @@ struct EosConfig {
   eos::LinearEosParams linear;
 };
 
-// /eos/{type: ann, file, policy}
+// /eos/{type: ann, file, policy, table_nodes}
 AnnEosConfig parse_ann_eos(const JsonReader& block, const std::string& base_dir);
 // /eos/{type: linear, rho0_kg_m3, K0_Pa, cv_J_kgK}
 eos::LinearEosParams parse_linear_eos(const JsonReader& block);

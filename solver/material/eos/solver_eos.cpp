@@ -1,7 +1,9 @@
 #include "solver_eos.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "annsph/eos/inverse.hpp"
 
@@ -29,12 +31,21 @@ long LinearSolverEos::evaluate(sph::Particles& p) {
   return outside;
 }
 
-AnnSolverEos::AnnSolverEos(eos::AnnEos e, eos::RangePolicy policy) : eos_(std::move(e)), policy_(policy) {
+AnnSolverEos::AnnSolverEos(eos::AnnEos e, eos::RangePolicy policy, int table_nodes)
+    : eos_(std::move(e)), policy_(policy) {
   eos_.set_policy(policy == eos::RangePolicy::Clamp ? eos::RangePolicy::Clamp : eos::RangePolicy::Warn);
+  if (table_nodes > 0) {
+    table_.emplace(eos_, table_nodes, table_nodes);
+    const std::array<double, 3> e = table_->max_error();
+    char s[160];
+    std::snprintf(s, sizeof s, "table %d x %d (largest error at cell centres / range: P %.1e, T %.1e, K %.1e)",
+                  table_nodes, table_nodes, e[0], e[1], e[2]);
+    evaluation_ = s;
+  }
 }
 
 long AnnSolverEos::evaluate(sph::Particles& p) {
-  const long outside = evaluate_in_chunks(eos_, p);
+  const long outside = table_ ? evaluate_in_chunks(*table_, p) : evaluate_in_chunks(eos_, p);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = p.first; i < p.last; ++i) p.c[i] = std::sqrt(std::max(p.K[i], 0.0) / p.rho[i]);
   return outside;

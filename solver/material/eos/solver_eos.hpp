@@ -7,6 +7,7 @@
 
 #include "../../sph/particles.hpp"
 #include "annsph/eos/ann_eos.hpp"
+#include "annsph/eos/ann_table_eos.hpp"
 #include "annsph/eos/linear_eos.hpp"
 
 namespace annsph::material {
@@ -27,6 +28,8 @@ class SolverEos {
   virtual bool outside_is_error() const { return false; }
   // the first owned particle whose state is outside the valid box
   virtual std::optional<std::size_t> first_outside(const sph::Particles&) const { return std::nullopt; }
+  // how a state is evaluated, for the log and summary.json ("net", or the table and its measured error)
+  virtual std::string evaluation() const { return "analytic"; }
 };
 
 class LinearSolverEos : public SolverEos {
@@ -40,21 +43,25 @@ class LinearSolverEos : public SolverEos {
   eos::LinearEos eos_;
 };
 
-// The ANN EOS of a Cu.EOS.ANNp file with the scene's out-of-range policy. The kernel never throws
+// The ANN EOS of a Cu.EOS.ANNp file with the scene's out-of-range policy, evaluated by the net or, with
+// table_nodes > 0, by its bicubic table inside the training box (model.md §7.7). The kernel never throws
 // inside a parallel loop: states outside are counted (evaluated clamped or as given) and the
 // "error" policy acts on the count after the call.
 class AnnSolverEos : public SolverEos {
  public:
-  AnnSolverEos(eos::AnnEos e, eos::RangePolicy policy);
+  AnnSolverEos(eos::AnnEos e, eos::RangePolicy policy, int table_nodes = 0);
   std::string name() const override { return "ann"; }
   long evaluate(sph::Particles& p) override;
   InitialState zero_pressure_state(double T0) const override;
   bool outside_is_error() const override { return policy_ == eos::RangePolicy::Error; }
   std::optional<std::size_t> first_outside(const sph::Particles& p) const override;
+  std::string evaluation() const override { return evaluation_; }
 
  private:
   eos::AnnEos eos_;
   eos::RangePolicy policy_;
+  std::optional<eos::AnnTableEos> table_;
+  std::string evaluation_ = "net";
 };
 
 }  // namespace annsph::material
