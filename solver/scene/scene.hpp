@@ -32,7 +32,7 @@ struct Scene {
   double end_time = 150e-6;                 // s
   double stop_kinetic_fraction = 0.002;     // stop when KE < this x initial KE (rod at rest)
   FinalState final_state = FinalState::rest;  // /time/final_state: "rest" | "unloaded"
-  double skin_fraction = 0.2;               // neighbour-list skin, fraction of h
+  double skin_fraction = 0.15;              // neighbour-list skin, fraction of h (model.md §6.8)
   sph::Correction gradient_correction = sph::Correction::none;  // "article"; sph/rates.hpp
   sph::KernelNormalisation kernel_normalisation = sph::KernelNormalisation::lattice;  // "none": the article's raw sums
   double av_alpha = 1, av_beta = 2;         // /artificial_viscosity: Monaghan's alpha, beta (model.md eq. (34))
