@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
                 "  scalar + derivs     %8.2f M/s\n"
                 "  batched             %8.2f M/s\n"
                 "  batched + derivs    %8.2f M/s\n"
-                "  table %4d x %-4d    %8.2f M/s   (error at cell centres / range: P %.1e, T %.1e, K %.1e)\n",
+                "  table %4d x %-4d    %8.2f M/s   (largest error in the cells / range: P %.1e, T %.1e, K %.1e)\n",
                 eos_path.empty() ? "random 2-16-16-16-16-3 net" : eos_path.c_str(), n, annsph::isa::describe().c_str(), scalar / 1e6, scalar_d / 1e6, batch / 1e6, batch_d / 1e6, table_nodes, table_nodes,
                 tabled / 1e6, terr[0], terr[1], terr[2]);
   std::fputs(table, stdout);

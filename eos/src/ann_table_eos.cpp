@@ -15,8 +15,8 @@ constexpr int kNode = 4 * kOut;
 
 AnnTableEos::AnnTableEos(AnnEos eos, int nodes_rho, int nodes_E) : eos_(std::move(eos)), nr_(nodes_rho), ne_(nodes_E) {
   for (int n : {nodes_rho, nodes_E})
-    if (n < 2 || n > 4097)
-      throw InputError("EOS table: nodes along each axis must be 2 ... 4097, got " + std::to_string(n));
+    if (n < 2 || n > 1025)
+      throw InputError("EOS table: nodes along each axis must be 2 ... 1025, got " + std::to_string(n));
   const Range rb = eos_.rho_box(), eb = eos_.E_box();
   if (!(rb.span() > 0) || !(eb.span() > 0)) throw InputError("EOS table: the training box is empty");
   rho0_ = rb.min, E0_ = eb.min;
@@ -29,8 +29,9 @@ AnnTableEos::AnnTableEos(AnnEos eos, int nodes_rho, int nodes_E) : eos_(std::mov
   for (int i = 0; i < nr_; ++i)
     for (int j = 0; j < ne_; ++j) {
       // the last node is the box's edge exactly, not the sum of the spacings
-      rho[i * ne_ + j] = i == nr_ - 1 ? rb.max : rb.min + i * drho;
-      E[i * ne_ + j] = j == ne_ - 1 ? eb.max : eb.min + j * dE;
+      const std::size_t k = static_cast<std::size_t>(i) * ne_ + j;
+      rho[k] = i == nr_ - 1 ? rb.max : rb.min + i * drho;
+      E[k] = j == ne_ - 1 ? eb.max : eb.min + j * dE;
     }
   std::vector<double> f[kOut], ft[kOut], fs[kOut];
   for (int o = 0; o < kOut; ++o) f[o].resize(nn), ft[o].resize(nn), fs[o].resize(nn);
@@ -89,9 +90,12 @@ void AnnTableEos::interpolate(double rho, double E, double& P, double& T, double
 }
 
 EosState AnnTableEos::evaluate(double rho, double E, EosDerivatives* d) const {
-  if (d || !inside(rho, E)) return eos_.evaluate(rho, E, d);
+  const bool in = inside(rho, E);
+  if (d || (!in && eos_.policy() != RangePolicy::Clamp)) return eos_.evaluate(rho, E, d);
   EosState st;
-  interpolate(rho, E, st.P, st.T, st.K);
+  st.in_range = in;
+  const Range rb = eos_.rho_box(), eb = eos_.E_box();
+  interpolate(std::clamp(rho, rb.min, rb.max), std::clamp(E, eb.min, eb.max), st.P, st.T, st.K);
   return st;
 }
 
@@ -102,40 +106,54 @@ long AnnTableEos::evaluate(std::span<const double> rho, std::span<const double> 
       (!out.in_range.empty() && out.in_range.size() != n))
     throw InputError("EOS batch: all arrays must have the same length");
   long outside = 0;
+  for (std::size_t k = 0; k < n; ++k) outside += !inside(rho[k], E[k]);
+  // "error": the net's batch refuses before it writes anything, naming the first state outside
+  if (outside && eos_.policy() == RangePolicy::Error) return eos_.evaluate(rho, E, out);
+  const Range rb = eos_.rho_box(), eb = eos_.E_box();
+  const bool clamp = eos_.policy() == RangePolicy::Clamp;
+  std::vector<std::size_t> as_given;  // "warn": states outside, evaluated by the net as given, in one batch
   for (std::size_t k = 0; k < n; ++k) {
-    if (inside(rho[k], E[k])) {
-      interpolate(rho[k], E[k], out.P[k], out.T[k], out.K[k]);
-      if (!out.in_range.empty()) out.in_range[k] = 1;
-      continue;
-    }
-    const EosState st = eos_.evaluate(rho[k], E[k]);  // the net's policy: throws for "error"
-    out.P[k] = st.P, out.T[k] = st.T, out.K[k] = st.K;
-    if (!out.in_range.empty()) out.in_range[k] = 0;
-    ++outside;
+    const bool in = inside(rho[k], E[k]);
+    if (!out.in_range.empty()) out.in_range[k] = in;
+    if (in) interpolate(rho[k], E[k], out.P[k], out.T[k], out.K[k]);
+    // "clamp": the table at the nearest state of the box, so that P, T, K are continuous across its edge
+    else if (clamp) interpolate(std::clamp(rho[k], rb.min, rb.max), std::clamp(E[k], eb.min, eb.max), out.P[k], out.T[k], out.K[k]);
+    else as_given.push_back(k);
+  }
+  if (!as_given.empty()) {
+    const std::size_t m = as_given.size();
+    std::vector<double> r(m), e(m), P(m), T(m), K(m);
+    for (std::size_t q = 0; q < m; ++q) r[q] = rho[as_given[q]], e[q] = E[as_given[q]];
+    eos_.evaluate(r, e, {P, T, K});
+    for (std::size_t q = 0; q < m; ++q) out.P[as_given[q]] = P[q], out.T[as_given[q]] = T[q], out.K[as_given[q]] = K[q];
   }
   return outside;
 }
 
 std::array<double, 3> AnnTableEos::max_error() const {
+  // the centre and the four quarter points of every cell: at the centre alone the cross derivative's weights
+  // cancel to fourth order, so a wrong f_ts would go unseen there
+  constexpr double kAt[5][2] = {{0.5, 0.5}, {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
   const Range rb = eos_.rho_box(), eb = eos_.E_box();
   const double drho = rb.span() / (nr_ - 1), dE = eb.span() / (ne_ - 1);
-  const std::size_t nc = static_cast<std::size_t>(nr_ - 1) * (ne_ - 1);
+  const std::size_t nc = static_cast<std::size_t>(nr_ - 1) * (ne_ - 1) * 5;
   std::vector<double> rho(nc), E(nc), y[kOut];
   for (int o = 0; o < kOut; ++o) y[o].resize(nc);
+  std::size_t c = 0;
   for (int i = 0; i + 1 < nr_; ++i)
     for (int j = 0; j + 1 < ne_; ++j)
-      rho[i * (ne_ - 1) + j] = rb.min + (i + 0.5) * drho, E[i * (ne_ - 1) + j] = eb.min + (j + 0.5) * dE;
+      for (const auto& at : kAt) rho[c] = rb.min + (i + at[0]) * drho, E[c] = eb.min + (j + at[1]) * dE, ++c;
   const double* x[2] = {rho.data(), E.data()};
   double* yp[3] = {y[0].data(), y[1].data(), y[2].data()};
   eos_.net().evaluate_batch(static_cast<int>(nc), x, yp, nullptr);
   std::array<double, 3> lo, hi, err{0, 0, 0};
   lo.fill(INFINITY), hi.fill(-INFINITY);
-  for (std::size_t c = 0; c < nc; ++c) {
+  for (std::size_t k = 0; k < nc; ++k) {
     double t[kOut];
-    interpolate(rho[c], E[c], t[0], t[1], t[2]);
+    interpolate(rho[k], E[k], t[0], t[1], t[2]);
     for (int o = 0; o < kOut; ++o) {
-      err[o] = std::max(err[o], std::fabs(t[o] - y[o][c]));
-      lo[o] = std::min(lo[o], y[o][c]), hi[o] = std::max(hi[o], y[o][c]);
+      err[o] = std::max(err[o], std::fabs(t[o] - y[o][k]));
+      lo[o] = std::min(lo[o], y[o][k]), hi[o] = std::max(hi[o], y[o][k]);
     }
   }
   for (int o = 0; o < kOut; ++o) err[o] /= hi[o] > lo[o] ? hi[o] - lo[o] : 1.0;

@@ -56,7 +56,7 @@ std::string outputs(const json& scene, const std::string& name) {
     if (e.path().extension() == ".json") {
       json j = json::parse(text(e.path()));
       for (const char* k : {"wall_time_s", "time_per_phase_s", "ns_per_particle_step", "provenance",
-                            "rank0_time_in_mpi_s", "threads", "scene"})
+                            "rank0_time_in_mpi_s", "threads", "scene", "eos_evaluation"})
         j.erase(k);
       files[rel] = j.dump();
     } else if (e.path().extension() == ".h5") {
@@ -112,7 +112,7 @@ std::vector<Case> documented_keys() {
       {"/eos/table_nodes", 0, {{"/eos", kAnnEos}}},   // the net itself instead of its table
       {"/eos/table_nodes", 17, {{"/eos", kAnnEos}}},  // a coarser table
       {"/eos/table_nodes", 1, {{"/eos", kAnnEos}}},   // refused
-      {"/eos/table_nodes", 5000, {{"/eos", kAnnEos}}},  // refused
+      {"/eos/table_nodes", 1026, {{"/eos", kAnnEos}}},  // refused
       {"/eos/table_nodes", 17},  // not a key of the linear EOS: refused
       {"/eos/rho0_kg_m3", 8900},
       {"/eos/K0_Pa", 130e9},

@@ -5,7 +5,8 @@
 // and the net's Grueneisen parameter (1/rho) dP/dE|_rho against the data's. Every term is a
 // set of residuals, loss = |r|^2; values and input derivatives come from the EOS library's
 // batched evaluation and their parameter Jacobian from AnnNet::parameter_jacobian, so the fit
-// runs the very arithmetic the solver evaluates. Parameter order is AnnNet::parameters().
+// runs the very arithmetic the library's evaluation (and the table the solver samples from it) uses.
+// Parameter order is AnnNet::parameters().
 #include <Eigen/Core>
 #include <array>
 #include <vector>

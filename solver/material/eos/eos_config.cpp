@@ -15,8 +15,8 @@ AnnEosConfig parse_ann_eos(const JsonReader& e, const std::string& base_dir) {
   if (!fs::is_regular_file(full, ec)) e.fail("file", "an existing EOS file (relative paths are relative to the scene)");
   c.file = full.lexically_normal().string();
   c.policy = eos::parse_range_policy(e.one_of("policy", {"error", "warn", "clamp"}, "warn"));
-  c.table_nodes = static_cast<int>(e.integer("table_nodes", 0, 4097, c.table_nodes));
-  if (c.table_nodes == 1) e.fail("table_nodes", "0 (evaluate the net) or 2 ... 4097 nodes per axis");
+  c.table_nodes = static_cast<int>(e.integer("table_nodes", 0, 1025, c.table_nodes));
+  if (c.table_nodes == 1) e.fail("table_nodes", "0 (evaluate the net) or 2 ... 1025 nodes per axis");
   return c;
 }
 

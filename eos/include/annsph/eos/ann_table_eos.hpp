@@ -4,9 +4,10 @@
 // instead of the net's forward pass. Each node holds the net's value and its analytic first derivatives;
 // the cross derivative is the central difference of the analytic one (12 doubles a node: 6.3 MB at
 // 257 x 257). The interpolant is C1 across cells and its error falls as the fourth power of the node
-// spacing: max_error() measures it against the net at every cell's centre. States outside the box go to
-// the net with its policy, so the policy's semantics (error, warn: as given, clamp) are the net's own;
-// derivatives always come from the net.
+// spacing: max_error() measures it against the net inside every cell. Outside the box the scene's policy
+// holds as for the net: "error" refuses the batch before writing anything, "warn" evaluates the net as
+// given, "clamp" the table at the nearest state of the box (continuous across its edge). A call that asks
+// for derivatives is answered by the net, values and derivatives alike.
 #include <array>
 #include <span>
 #include <vector>
@@ -17,7 +18,7 @@ namespace annsph::eos {
 
 class AnnTableEos {
  public:
-  // nodes along rho and along E, each 2 ... 4097 (InputError otherwise)
+  // nodes along rho and along E, each 2 ... 1025 (InputError otherwise; 1025 x 1025 is 100 MB)
   AnnTableEos(AnnEos eos, int nodes_rho, int nodes_E);
 
   const AnnEos& ann() const { return eos_; }
@@ -29,8 +30,8 @@ class AnnTableEos {
   // As AnnEos::evaluate; returns how many states were outside the training box.
   long evaluate(std::span<const double> rho, std::span<const double> E, const EosBatchOut& out) const;
 
-  // The largest |table - net| of P, T and K over the centres of every cell, each relative to that
-  // output's range over those centres.
+  // The largest |table - net| of P, T and K at the centre and the four quarter points of every cell, each
+  // relative to that output's range over those points.
   std::array<double, 3> max_error() const;
 
  private:
