@@ -3,7 +3,7 @@
 // it with machine and commit (bench/results/). --eos FILE times that file's net over its box
 // instead (the states eos-capi-bench and eos/python/bench_eos.py use, for a like-for-like comparison).
 // The last line is the net's bicubic table (AnnTableEos, --table-nodes per axis) on the same states,
-// with its largest error at the cell centres against the net.
+// with its largest error in the cells against the net (AnnTableEos::max_error).
 #include <chrono>
 #include <cstdio>
 #include <fstream>

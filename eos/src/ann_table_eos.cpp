@@ -89,13 +89,17 @@ void AnnTableEos::interpolate(double rho, double E, double& P, double& T, double
   P = out[0], T = out[1], K = out[2];
 }
 
+void AnnTableEos::interpolate_clamped(double rho, double E, double& P, double& T, double& K) const {
+  const Range rb = eos_.rho_box(), eb = eos_.E_box();
+  interpolate(std::clamp(rho, rb.min, rb.max), std::clamp(E, eb.min, eb.max), P, T, K);
+}
+
 EosState AnnTableEos::evaluate(double rho, double E, EosDerivatives* d) const {
   const bool in = inside(rho, E);
   if (d || (!in && eos_.policy() != RangePolicy::Clamp)) return eos_.evaluate(rho, E, d);
   EosState st;
   st.in_range = in;
-  const Range rb = eos_.rho_box(), eb = eos_.E_box();
-  interpolate(std::clamp(rho, rb.min, rb.max), std::clamp(E, eb.min, eb.max), st.P, st.T, st.K);
+  interpolate_clamped(rho, E, st.P, st.T, st.K);
   return st;
 }
 
@@ -105,19 +109,19 @@ long AnnTableEos::evaluate(std::span<const double> rho, std::span<const double> 
   if (E.size() != n || out.P.size() != n || out.T.size() != n || out.K.size() != n ||
       (!out.in_range.empty() && out.in_range.size() != n))
     throw InputError("EOS batch: all arrays must have the same length");
-  long outside = 0;
-  for (std::size_t k = 0; k < n; ++k) outside += !inside(rho[k], E[k]);
   // "error": the net's batch refuses before it writes anything, naming the first state outside
-  if (outside && eos_.policy() == RangePolicy::Error) return eos_.evaluate(rho, E, out);
-  const Range rb = eos_.rho_box(), eb = eos_.E_box();
+  if (eos_.policy() == RangePolicy::Error)
+    for (std::size_t k = 0; k < n; ++k)
+      if (!inside(rho[k], E[k])) return eos_.evaluate(rho, E, out);
   const bool clamp = eos_.policy() == RangePolicy::Clamp;
+  long outside = 0;
   std::vector<std::size_t> as_given;  // "warn": states outside, evaluated by the net as given, in one batch
   for (std::size_t k = 0; k < n; ++k) {
     const bool in = inside(rho[k], E[k]);
     if (!out.in_range.empty()) out.in_range[k] = in;
-    if (in) interpolate(rho[k], E[k], out.P[k], out.T[k], out.K[k]);
+    outside += !in;
     // "clamp": the table at the nearest state of the box, so that P, T, K are continuous across its edge
-    else if (clamp) interpolate(std::clamp(rho[k], rb.min, rb.max), std::clamp(E[k], eb.min, eb.max), out.P[k], out.T[k], out.K[k]);
+    if (in || clamp) interpolate_clamped(rho[k], E[k], out.P[k], out.T[k], out.K[k]);
     else as_given.push_back(k);
   }
   if (!as_given.empty()) {

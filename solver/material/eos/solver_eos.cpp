@@ -38,7 +38,7 @@ AnnSolverEos::AnnSolverEos(eos::AnnEos e, eos::RangePolicy policy, int table_nod
     table_.emplace(eos_, table_nodes, table_nodes);
     const std::array<double, 3> e = table_->max_error();
     char s[160];
-    std::snprintf(s, sizeof s, "table %d x %d (largest error at cell centres / range: P %.1e, T %.1e, K %.1e)",
+    std::snprintf(s, sizeof s, "table %d x %d (largest error in the cells / range: P %.1e, T %.1e, K %.1e)",
                   table_nodes, table_nodes, e[0], e[1], e[2]);
     evaluation_ = s;
   }

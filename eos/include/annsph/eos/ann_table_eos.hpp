@@ -35,8 +35,9 @@ class AnnTableEos {
   std::array<double, 3> max_error() const;
 
  private:
-  // P, T, K at an inside state
+  // P, T, K at an inside state; at the nearest state of the box (the identity inside it)
   void interpolate(double rho, double E, double& P, double& T, double& K) const;
+  void interpolate_clamped(double rho, double E, double& P, double& T, double& K) const;
   AnnEos eos_;
   int nr_, ne_;
   double rho0_, E0_, inv_drho_, inv_dE_;  // first node, 1 / node spacing
