@@ -5,7 +5,8 @@
 //    the tests and the scalar tools) or RealV (kLanes consecutive particles in one vector, what
 //    the solver runs). Branches become select() and loops whose length differs per particle run
 //    until any() lane is left, with the finished lanes frozen;
-//  - the SPH pair sums (sph/rates.cpp), one vector per window of neighbour indices (Vec<W>).
+//  - the SPH pair sums (sph/rates.cpp), one or two windows of neighbour indices per vector
+//    (sph/pair_lanes.hpp).
 // Every operation is element-wise, so a particle's result does not depend on which lane or block
 // it was computed in; sum() adds a vector's lanes in one fixed order.
 #include <algorithm>
@@ -24,7 +25,14 @@ using stdx::cbrt, stdx::copysign, stdx::cos, stdx::fabs, stdx::max, stdx::min, s
 
 template <int W>
 using Vec = stdx::fixed_size_simd<double, W>;  // W doubles
+// Particles per vector in the material kernels: a full vector of the ISA level the kernel is compiled
+// for (8 doubles with AVX-512, 4 below). A lane never sees its neighbours, so the width does not enter a
+// particle's result.
+#if defined(__AVX512F__)
+inline constexpr int kLanes = 8;
+#else
 inline constexpr int kLanes = 4;
+#endif
 using RealV = Vec<kLanes>;
 
 template <class Real>
@@ -32,12 +40,12 @@ using Mask = decltype(Real() < Real());  // bool for double
 
 inline double select(bool m, double a, double b) { return m ? a : b; }
 // a in the lanes where m is set, b elsewhere
-template <int W>
-inline Vec<W> select(const typename Vec<W>::mask_type& m, const Vec<W>& a, Vec<W> b) {
+template <class T, class Abi>
+inline stdx::simd<T, Abi> select(const stdx::simd_mask<T, Abi>& m, const stdx::simd<T, Abi>& a, stdx::simd<T, Abi> b) {
   stdx::where(m, b) = a;
   return b;
 }
-inline RealV select(const RealV::mask_type& m, const RealV& a, RealV b) { return select<kLanes>(m, a, b); }
+inline RealV select(const RealV::mask_type& m, const RealV& a, RealV b) { return select<double, RealV::abi_type>(m, a, b); }
 inline bool any(bool m) { return m; }
 template <class M>
   requires stdx::is_simd_mask_v<M>
@@ -46,8 +54,8 @@ inline bool any(const M& m) {
 }
 
 // the sum of a vector's lanes
-template <int W>
-inline double sum(const Vec<W>& v) {
+template <class Abi>
+inline double sum(const stdx::simd<double, Abi>& v) {
   return stdx::reduce(v);
 }
 

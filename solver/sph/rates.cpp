@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel.hpp"
+#include "pair_lanes.hpp"
 #include "simd/simd.hpp"
 
 namespace annsph::sph {
@@ -113,13 +114,12 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // particle's windows, so the result does not depend on the thread or rank count. Moment adds the
 // sums of G that a gradient correction needs (6 accumulators the default does without); the mass
 // multiplies the sums of (32) and (37) once, after the loop.
-template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Rec, int NT>
+template <class Lanes, bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Rec, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
-  constexpr int W = NeighbourList::kWindow;
-  using V = simd::Vec<W>;
-  using M = typename V::mask_type;
+  using V = typename Lanes::V;
+  static_assert(!Mirror || Lanes::kWindows == 1, "the mirror's images are summed one window at a time");
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
   // (34) with alpha, beta (CustomAV): theta (alpha (c_a + c_b) + 2 beta theta) / (rho_a + rho_b); the defaults
@@ -132,9 +132,7 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   for (int q = 0; q < NT; ++q) TT[q] = pd[F::T0 + q];
   const double* SD[6];  // (34c) only
   for (int k = 0; k < 6; ++k) SD[k] = Rec ? out.strain_pack[k] : nullptr;
-  // lane_on[mask]: 1 in the lanes whose bit is set in a window's mask, 0 elsewhere
-  V lane_on[1 << W];
-  for (int b = 0; b < (1 << W); ++b) lane_on[b] = V([b](auto l) { return (b >> l) & 1 ? 1.0 : 0.0; });
+  const typename Lanes::Masks masks;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = p.first; i < p.last; ++i) {
     const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i];
@@ -148,13 +146,16 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     V L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
     V G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
     const NeighbourList::Windows ws = nl.windows_of(i);
-    for (const std::uint32_t* w = ws.begin; w != ws.end; ++w) {
-      const std::uint32_t j = NeighbourList::window_first(*w);
-      const auto load = [j](const double* f) { return simd::load<W>(f + j); };
-      const M listed = lane_on[NeighbourList::window_mask(*w)] != 0;
+    const std::size_t nw = static_cast<std::size_t>(ws.end - ws.begin);
+    for (std::size_t k = 0; k < nw; k += Lanes::kWindows) {
+      // a lone last window shares its vector with an empty one
+      const std::uint32_t wa = ws.begin[k], wb = k + 1 < nw ? ws.begin[k + Lanes::kWindows - 1] : wa;
+      const std::uint32_t j = NeighbourList::window_first(wa), j2 = NeighbourList::window_first(wb);
+      const unsigned m1 = NeighbourList::window_mask(wa), m2 = k + 1 < nw ? NeighbourList::window_mask(wb) : 0u;
+      const auto load = [j, j2](const double* f) { return Lanes::load(f, j, j2); };
       const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
       // lanes that are not neighbours (the particle itself, say) get f = 0
-      const V r2 = simd::select(!listed, V(4 * rmax2), dx * dx + dy * dy + dz * dz);
+      const V r2 = Lanes::listed(masks, dx * dx + dy * dy + dz * dz, V(4 * rmax2), m1, m2);
       const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi - load(VZ);
       const V vx = dvx * dx + dvy * dy + dvz * dz;
       const V rj = load(RHO), inv_rj = load(IR);
@@ -206,14 +207,14 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     // sums are the window's above with those, written out apart so that the scenes without a mirror keep their
     // arithmetic bit for bit (SphSums.MirrorAnvilEqualsTheRodAndItsReflection holds the two copies together).
     if constexpr (Mirror) {
-      const auto image_window = [&](const std::uint32_t j, const M listed) {
-        const auto load = [j](const double* f) { return simd::load<W>(f + j); };
+      const auto image_window = [&](const std::uint32_t j, const unsigned listed) {
+        const auto load = [j](const double* f) { return Lanes::load(f, j, j); };
         const auto load_T = [&](int k) {
           const V t = load(TT[slot<NT>(k)]);
           return k == 2 || k == 5 || k == 6 || k == 7 ? V(-t) : t;
         };
         const V dx = xi - load(X), dy = yi - load(Y), dz = zi + load(Z);
-        const V r2 = simd::select(!listed, V(4 * rmax2), dx * dx + dy * dy + dz * dz);
+        const V r2 = Lanes::listed(masks, dx * dx + dy * dy + dz * dz, V(4 * rmax2), listed, 0);
         const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi + load(VZ);
         const V vx = dvx * dx + dvy * dy + dvz * dz;
         const V rj = load(RHO), inv_rj = load(IR);
@@ -251,8 +252,8 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       };
       if (zi < 2 * h) {
         for (const std::uint32_t* w = ws.begin; w != ws.end; ++w)
-          image_window(NeighbourList::window_first(*w), lane_on[NeighbourList::window_mask(*w)] != 0);
-        image_window(static_cast<std::uint32_t>(i), lane_on[1] != 0);
+          image_window(NeighbourList::window_first(*w), NeighbourList::window_mask(*w));
+        image_window(static_cast<std::uint32_t>(i), 1u);
       }
     }
     if constexpr (Force) {
@@ -311,10 +312,11 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       with_flag(p.av_reconstruct, [&](auto rec) {
         if constexpr (split) {
           with_flag(p.mirror_anvil, [&](auto mirror) {
-            pair_pass<Force, Kin, moment(), custom(), mirror(), rec()>(p, nl, correction, pd, out);
+            using Lanes = std::conditional_t<mirror(), OneWindowLanes, WideLanes>;
+            pair_pass<Lanes, Force, Kin, moment(), custom(), mirror(), rec()>(p, nl, correction, pd, out);
           });
         } else {
-          pair_pass<Force, Kin, moment(), custom(), false, rec()>(p, nl, correction, pd, out);
+          pair_pass<WideLanes, Force, Kin, moment(), custom(), false, rec()>(p, nl, correction, pd, out);
         }
       });
     });

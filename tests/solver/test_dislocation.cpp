@@ -248,7 +248,8 @@ constexpr double lane_rate[4] = {0, 1e2, 1e5, 1e6};
 }  // namespace
 
 // The solver runs the model kLanes particles at a time (solver/simd/simd.hpp): each lane must follow
-// its own sub-steps, match the one-point model, and not depend on its neighbours in the block.
+// its own sub-steps, match the one-point model, and not depend on its neighbours in the block. Four
+// cases, repeated across the lanes when a vector holds more.
 TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
   const DislocationParams prm;
   const double dt = 2e-8;
@@ -257,7 +258,7 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
   for (int c = 0; c < 4; ++c) one[c] = lane_case(c);
   auto to_lanes = [&](MaterialPointT<RealV>& b, bool reverse, int only = -1) {
     auto lane = [&](auto member) {
-      return RealV([&](auto l) { return member(one[only >= 0 ? only : reverse ? 3 - l : l]); });
+      return RealV([&](auto l) { return member(one[only >= 0 ? only : (reverse ? kLanes - 1 - l : l) % 4]); });
     };
     b.divv = lane([](const MaterialPoint& p) { return p.divv; });
     b.rho = lane([](const MaterialPoint& p) { return p.rho; });
@@ -285,7 +286,7 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
       for (int k = 0; k < 9; ++k) {
         b->e0[k] = b->e[k];
         b->e[k] = RealV([&](auto l) {
-          const int c = b == &elastic ? 1 : rev ? 3 - l : l;
+          const int c = b == &elastic ? 1 : (rev ? kLanes - 1 - l : l) % 4;
           const double eps = lane_rate[c] * dt * step;
           return k == 8 ? -eps : (k == 0 || k == 4 ? eps / 2 : 0.0);
         });
@@ -300,11 +301,11 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
     EXPECT_EQ(substeps_block[c], substeps_scalar[c]) << "case " << c;
     for (int k = 0; k < 9; ++k) {
       EXPECT_NEAR(block.w[k][c], one[c].w[k], 1e-12 + 1e-10 * std::fabs(one[c].w[k])) << "case " << c;
-      EXPECT_EQ(block.w[k][c], swapped.w[k][3 - c]) << "case " << c;  // bit for bit, whatever the lane
+      EXPECT_EQ(block.w[k][c], swapped.w[k][kLanes - 1 - c]) << "case " << c;  // bit for bit, whatever the lane
     }
     for (int d = 0; d < kSlipSystems; ++d) {
       EXPECT_NEAR(block.rhoD[d][c], one[c].rhoD[d], 1e-10 * one[c].rhoD[d]) << "case " << c;
-      EXPECT_EQ(block.rhoD[d][c], swapped.rhoD[d][3 - c]) << "case " << c;
+      EXPECT_EQ(block.rhoD[d][c], swapped.rhoD[d][kLanes - 1 - c]) << "case " << c;
     }
   }
   for (int d = 0; d < kSlipSystems; ++d)  // an elastic lane beside flowing ones: the same bits as among its likes

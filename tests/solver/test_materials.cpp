@@ -79,7 +79,8 @@ TEST(J2, UniaxialStrainFollowsTheAnalyticElasticPlasticPath) {
 }
 
 // The solver runs the return kLanes particles at a time (solver/simd/simd.hpp): each lane must give
-// what the one-particle return gives, and not depend on its neighbours in the block.
+// what the one-particle return gives, and not depend on its neighbours in the block (four cases, repeated
+// across the lanes when a vector holds more).
 TEST(J2, VectorLanesMatchTheScalarReturnAndEachOther) {
   using simd::RealV;
   J2Params prm;
@@ -102,8 +103,8 @@ TEST(J2, VectorLanesMatchTheScalarReturnAndEachOther) {
     }
     RealV e[9], es[9], ee[9];
     for (int k = 0; k < 9; ++k) {
-      e[k] = RealV([&](auto l) { return strain(l, step, k); });
-      es[k] = RealV([&](auto l) { return strain(3 - l, step, k); });
+      e[k] = RealV([&](auto l) { return strain(l % 4, step, k); });
+      es[k] = RealV([&](auto l) { return strain((simd::kLanes - 1 - l) % 4, step, k); });
       ee[k] = RealV([&](auto) { return strain(1, step, k); });
     }
     const RealV wv = j2_radial_return(prm, e, w, ep, S);
@@ -114,12 +115,12 @@ TEST(J2, VectorLanesMatchTheScalarReturnAndEachOther) {
   for (int c = 0; c < 4; ++c) {
     EXPECT_NEAR(ep[c], ep1[c], 1e-14) << "lane " << c;
     EXPECT_NEAR(workv[c], work1[c], 1e-12 * (1 + std::fabs(work1[c]))) << "lane " << c;
-    EXPECT_EQ(ep[c], eps_[3 - c]) << "lane " << c;  // bit for bit, whatever the lane
+    EXPECT_EQ(ep[c], eps_[simd::kLanes - 1 - c]) << "lane " << c;  // bit for bit, whatever the lane
     for (int k = 0; k < 9; ++k) {
       EXPECT_NEAR(S[k][c], S1[c][k], 1e-12 * prm.yield) << "lane " << c;
       EXPECT_NEAR(w[k][c], w1[c][k], 1e-14) << "lane " << c;
-      EXPECT_EQ(S[k][c], Ss[k][3 - c]) << "lane " << c;
-      EXPECT_EQ(w[k][c], ws[k][3 - c]) << "lane " << c;
+      EXPECT_EQ(S[k][c], Ss[k][simd::kLanes - 1 - c]) << "lane " << c;
+      EXPECT_EQ(w[k][c], ws[k][simd::kLanes - 1 - c]) << "lane " << c;
     }
   }
   for (int k = 0; k < 9; ++k) EXPECT_EQ(S[k][1], Se[k][0]) << k;  // an elastic lane beside flowing ones
