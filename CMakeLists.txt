@@ -46,8 +46,9 @@ endif()
 # -std=c++20 (no GNU extensions) turns off FMA contraction in GCC; the kernels want it.
 target_compile_options(annsph_flags INTERFACE -ffp-contract=fast)
 if(ANNSPH_NATIVE)
-  # GCC 12 warns inside its own AVX-512 intrinsics headers when Eigen uses them (false positive).
-  target_compile_options(annsph_flags INTERFACE -march=native -Wno-maybe-uninitialized)
+  # GCC 12 warns inside its own AVX-512 intrinsics headers (their _mm512_undefined_pd is `__Y = __Y`) when Eigen
+  # or std::experimental::simd use them: false positives (a dispatched build keeps them below AVX-512).
+  target_compile_options(annsph_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
 endif()
 
 include(cmake/annsph_isa.cmake)

@@ -25,8 +25,9 @@ set(ANNSPH_ISA_TUNE znver3 CACHE STRING "-mtune for the x86-64-v2/v3/v4 copies o
 set(_annsph_isa_flags_baseline "")
 set(_annsph_isa_flags_v2 -march=x86-64-v2 -mtune=${ANNSPH_ISA_TUNE})
 set(_annsph_isa_flags_v3 -march=x86-64-v3 -mtune=${ANNSPH_ISA_TUNE})
-# GCC 12 warns inside its own AVX-512 intrinsics headers when Eigen uses them (false positive).
-set(_annsph_isa_flags_v4 -march=x86-64-v4 -mtune=${ANNSPH_ISA_TUNE} -Wno-maybe-uninitialized)
+# GCC 12 warns inside its own AVX-512 intrinsics headers (their _mm512_undefined_pd is `__Y = __Y`) when Eigen or
+# std::experimental::simd use them: false positives. The other levels' copies of the same sources keep the warnings.
+set(_annsph_isa_flags_v4 -march=x86-64-v4 -mtune=${ANNSPH_ISA_TUNE} -Wno-maybe-uninitialized -Wno-uninitialized)
 set(_annsph_isa_script ${CMAKE_CURRENT_LIST_DIR}/annsph_isa_objects.cmake)
 
 function(annsph_isa_kernels target)
