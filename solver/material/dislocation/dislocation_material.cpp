@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "../tensor3.hpp"
 
@@ -51,6 +52,16 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
   const SlipSystems& sys = fcc_slip_systems();
   const std::size_t blocks = (p.last - p.first + kLanes - 1) / kLanes;
   long substeps = 0, unconverged = 0;
+  // A block reads and writes some 90 arrays, a cache line or half of one in each: more streams than a hardware
+  // prefetcher follows, so unaided its loads wait on memory. The lines kAhead blocks on are asked for in advance.
+  constexpr std::size_t kAhead = 4;
+  std::vector<const double*> streams;
+  for (int k = 0; k < 9; ++k)
+    for (const sph::Field* f : std::initializer_list<const sph::Field*>{&p.u[k], &p.w[k], &L[k], &Q_[k], &p.S[k]})
+      streams.push_back(f->data());
+  for (const sph::Field* f : std::initializer_list<const sph::Field*>{&p.rho, &p.T, &p.K, &p.wdot_work})
+    streams.push_back(f->data());
+  for (int d = 0; d < kSlipSystems; ++d) streams.push_back(rhoD_[d].data()), streams.push_back(rhoI_[d].data());
 #pragma omp parallel reduction(+ : substeps, unconverged)
   {
   MaterialPointT<RealV> mp;  // one per thread: it is large (1.3 kB a lane)
@@ -58,6 +69,8 @@ StepStats DislocationMaterial::update(sph::Particles& p, const sph::Tensor& L, d
   for (std::size_t blk = 0; blk < blocks; ++blk) {
     const std::size_t i = p.first + blk * kLanes;
     const int n = static_cast<int>(std::min<std::size_t>(kLanes, p.last - i));
+    if (blk + kAhead < blocks)
+      for (const double* f : streams) __builtin_prefetch(f + i + kAhead * kLanes, 1);
     const auto ld = [&](const sph::Field& f) { return load(f, i, n); };
     RealV u[9], w[9], Li[9], Q[9];
     advance_strain_and_rotate(p, L, dt, i, n, u, w, Li);  // (5), (9)
