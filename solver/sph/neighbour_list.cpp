@@ -8,6 +8,10 @@
 
 #include <omp.h>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace annsph::sph {
 
 void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
@@ -65,30 +69,55 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   std::vector<double> cell_x(na), cell_y(na), cell_z(na);
   for (std::size_t k = 0; k < na; ++k)
     cell_x[k] = xb[0][cell_items[k]], cell_y[k] = xb[1][cell_items[k]], cell_z[k] = xb[2][cell_items[k]];
-  // Appends i's neighbours to out. Branch-free: every candidate is written and the count advances
-  // only for a neighbour (a quarter of the candidates pass, at random: a branch would mispredict).
-  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+  // Writes i's neighbours to buf (grown, never shrunk: no per-row resizing) and returns their count.
+  // Branch-free: every candidate is written and the count advances only for a neighbour (a quarter of
+  // the candidates pass, at random: a branch would mispredict).
+  auto visit = [&](std::size_t i, std::vector<std::uint32_t>& buf) {
     int c[3];
     cell_of(i, c);
     const double xi = xb[0][i], yi = xb[1][i], zi = xb[2][i];
     const int x0 = std::max(0, c[0] - 2), x1 = std::min(nc[0] - 1, c[0] + 2);
+    // a row of up to five cells along x is one contiguous range of cell_items
+    std::uint32_t kb[25], ke[25];
+    int rows = 0;
+    std::size_t candidates = 0;
     for (int dz = -2; dz <= 2; ++dz)
       for (int dy = -2; dy <= 2; ++dy) {
         const int cy = c[1] + dy, cz = c[2] + dz;
         if (cy < 0 || cz < 0 || cy >= nc[1] || cz >= nc[2]) continue;
-        // a row of up to five cells along x is one contiguous range of cell_items
         const long row = (static_cast<long>(cz) * nc[1] + cy) * nc[0];
-        const std::uint32_t kb = cell_start[row + x0], ke = cell_start[row + x1 + 1];
-        std::size_t count = out.size();
-        out.resize(count + (ke - kb));
-        std::uint32_t* o = out.data();
-        for (std::uint32_t k = kb; k < ke; ++k) {
-          const double dxv = xi - cell_x[k], dyv = yi - cell_y[k], dzv = zi - cell_z[k];
-          o[count] = cell_items[k];
-          count += (dxv * dxv + dyv * dyv + dzv * dzv < rc2) & (cell_items[k] != i);
-        }
-        out.resize(count);
+        kb[rows] = cell_start[row + x0], ke[rows] = cell_start[row + x1 + 1];
+        candidates += ke[rows] - kb[rows];
+        ++rows;
       }
+    if (buf.size() < candidates) buf.resize(candidates);
+    std::uint32_t* const o = buf.data();
+    std::size_t count = 0;
+    for (int r = 0; r < rows; ++r) {
+      std::uint32_t k = kb[r];
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+      // eight candidates at a time, the neighbours packed in order into a register and stored whole (the
+      // store's tail stays within buf: count never passes the candidates seen)
+      const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi), vr = _mm512_set1_pd(rc2);
+      const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
+      for (; k + 8 <= ke[r]; k += 8) {
+        const __m512d dxv = _mm512_sub_pd(vx, _mm512_loadu_pd(&cell_x[k]));
+        const __m512d dyv = _mm512_sub_pd(vy, _mm512_loadu_pd(&cell_y[k]));
+        const __m512d dzv = _mm512_sub_pd(vz, _mm512_loadu_pd(&cell_z[k]));
+        const __m512d r2 = _mm512_fmadd_pd(dzv, dzv, _mm512_fmadd_pd(dyv, dyv, _mm512_mul_pd(dxv, dxv)));
+        const __m256i items = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&cell_items[k]));
+        const __mmask8 m = _mm512_cmp_pd_mask(r2, vr, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(items, self);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(o + count), _mm256_maskz_compress_epi32(m, items));
+        count += static_cast<unsigned>(std::popcount(static_cast<unsigned>(m)));
+      }
+#endif
+      for (; k < ke[r]; ++k) {
+        const double dxv = xi - cell_x[k], dyv = yi - cell_y[k], dzv = zi - cell_z[k];
+        o[count] = cell_items[k];
+        count += (dxv * dxv + dyv * dyv + dzv * dzv < rc2) & (cell_items[k] != i);
+      }
+    }
+    return count;
   };
   // Sorts a particle's new list. Lattice-ordered particles have their neighbours within a few
   // thousand indices, so a bitmap over that range orders them in linear time (a comparison sort's
@@ -126,11 +155,9 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
       words.clear();
       const std::size_t k1 = std::min(owned, (b + 1) << kBlockShift);
       for (std::size_t k = b << kBlockShift; k < k1; ++k) {
-        list.clear();
-        visit(first_ + k, list);
-        sort_list(list.data(), list.data() + list.size(), bits);
-        pairs += list.size();
-        const std::size_t e = list.size();
+        const std::size_t e = visit(first_ + k, list);
+        sort_list(list.data(), list.data() + e, bits);
+        pairs += e;
         for (std::size_t q = 0; q < e;) {
           const std::uint32_t j0 = list[q];
           std::uint32_t mask = 0;
