@@ -41,9 +41,11 @@ Real ddot_symmetric(const Real* a, const Real* b) {
 }
 constexpr int kUpper[6] = {0, 1, 2, 4, 5, 8};
 
+// wdot is summed over the systems; dD and dI are written system by system (zeroing them cost a memset
+// of 1.5 kB per vector evaluation)
 template <class Real>
 struct Rates {
-  Real wdot[9] = {}, dD[kSlipSystems] = {}, dI[kSlipSystems] = {};
+  Real wdot[9] = {}, dD[kSlipSystems], dI[kSlipSystems];
 };
 
 template <class Real>
@@ -155,7 +157,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
     const Real yield_strain = slip_threshold(prm, p.G, b, p.rhoI) / (std::sqrt(2.0) * p.G * b);
     Real h = limit(r0, ee, dt - t);
     h = select(!elastic && erate > 0, min(h, f * max(ee, yield_strain) / erate), h);
-    Rates<Real> r;
+    Rates<Real> r = r0;
     Real em[9], wh[9];
     for (int pass = 0; pass < 2; ++pass) {
       h = max(h, Real(1e-6 * dt));
