@@ -108,7 +108,7 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 
 // One pass over every particle's neighbours; Force and Kin select which sums it forms, so the
 // fused and the split calls share one copy of the pair arithmetic. The neighbours come in windows
-// of kWindow consecutive indices (neighbour_list.hpp), computed as one SIMD vector (solver/simd/simd.hpp; the lanes of
+// of kWindow consecutive indices (neighbour_list.hpp), one or two per SIMD vector (sph/pair_lanes.hpp; the lanes of
 // non-neighbours and pairs beyond 2h get f = 0, and every contribution carries f); each lane
 // accumulates its own partial sums, added at the end. The order of every sum is fixed by the
 // particle's windows, so the result does not depend on the thread or rank count. Moment adds the
