@@ -93,13 +93,15 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     if (buf.size() < candidates) buf.resize(candidates);
     std::uint32_t* const o = buf.data();
     std::size_t count = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi), vr = _mm512_set1_pd(rc2);
+    const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
+#endif
     for (int r = 0; r < rows; ++r) {
       std::uint32_t k = kb[r];
 #if defined(__AVX512F__) && defined(__AVX512VL__)
       // eight candidates at a time, the neighbours packed in order into a register and stored whole (the
       // store's tail stays within buf: count never passes the candidates seen)
-      const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi), vr = _mm512_set1_pd(rc2);
-      const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
       for (; k + 8 <= ke[r]; k += 8) {
         const __m512d dxv = _mm512_sub_pd(vx, _mm512_loadu_pd(&cell_x[k]));
         const __m512d dyv = _mm512_sub_pd(vy, _mm512_loadu_pd(&cell_y[k]));

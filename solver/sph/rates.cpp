@@ -149,9 +149,10 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
     const std::size_t nw = static_cast<std::size_t>(ws.end - ws.begin);
     for (std::size_t k = 0; k < nw; k += Lanes::kWindows) {
       // a lone last window shares its vector with an empty one
-      const std::uint32_t wa = ws.begin[k], wb = k + 1 < nw ? ws.begin[k + Lanes::kWindows - 1] : wa;
+      const bool two = Lanes::kWindows == 2 && k + 1 < nw;
+      const std::uint32_t wa = ws.begin[k], wb = two ? ws.begin[k + 1] : wa;
       const std::uint32_t j = NeighbourList::window_first(wa), j2 = NeighbourList::window_first(wb);
-      const unsigned m1 = NeighbourList::window_mask(wa), m2 = k + 1 < nw ? NeighbourList::window_mask(wb) : 0u;
+      const unsigned m1 = NeighbourList::window_mask(wa), m2 = two ? NeighbourList::window_mask(wb) : 0u;
       const auto load = [j, j2](const double* f) { return Lanes::load(f, j, j2); };
       const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
       // lanes that are not neighbours (the particle itself, say) get f = 0
