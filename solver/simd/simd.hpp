@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <experimental/simd>
 #include <vector>
 
@@ -33,7 +34,9 @@ inline constexpr int kLanes = 8;
 #else
 inline constexpr int kLanes = 4;
 #endif
-using RealV = Vec<kLanes>;
+// The native ABI where it holds kLanes doubles: GCC 12 leaves some of fixed_size's per-element
+// lambdas (min, say) as calls in the material kernels, the native vector type it inlines.
+using RealV = std::conditional_t<stdx::native_simd<double>::size() == kLanes, stdx::native_simd<double>, Vec<kLanes>>;
 
 template <class Real>
 using Mask = decltype(Real() < Real());  // bool for double
@@ -67,7 +70,7 @@ inline Vec<W> load(const double* p) {
 // Lanes [i, i + count) of a field, count <= kLanes; missing lanes repeat the last particle, so
 // they compute something finite that store() then drops.
 inline RealV load(const AlignedDoubles& f, std::size_t i, int count) {
-  if (count == kLanes) return load<kLanes>(f.data() + i);
+  if (count == kLanes) return RealV(f.data() + i, stdx::element_aligned);
   return RealV([&](auto l) { return f[i + std::min<int>(l, count - 1)]; });
 }
 inline void store(AlignedDoubles& f, std::size_t i, int count, const RealV& v) {
