@@ -255,6 +255,7 @@ std::optional<Failure> Simulation::step() {
     if (p_.av_reconstruct) sph::store_strain_rate(p_, rates_.L, p_.strain_rate);
   }
   material::StepStats& ms = r.material;
+  substeps_since_balance_ += ms.substeps, ++steps_since_balance_;
   ms.substeps = comm_.sum(ms.substeps);
   ms.unconverged = comm_.sum(ms.unconverged);
   stats_.plastic_substeps += ms.substeps;

@@ -84,13 +84,20 @@ void Simulation::update_neighbours() {
 
 // The plastic zone at the impact face costs more per particle (denser neighbours, sub-steps) than the
 // rest of the rod, so equal counts leave the far slabs waiting. At a list rebuild, at most every 50
-// steps, the partitioner may cut the blocks again from each rank's pair count in its list: a count,
-// not a time, so the split is the same in every run of a scene on a rank count (and the trajectory
-// and the energies do not depend on the split at all).
+// steps, the partitioner may cut the blocks again from each rank's cost: the pairs in its list and
+// its plasticity sub-steps per step since the last balance, each sub-step weighed as kPairsPerSubstep
+// pairs. Counts, not times, so the split is the same in every run of a scene on a rank count (and the
+// trajectory and the energies do not depend on the split at all).
 void Simulation::balance() {
+  // a particle's sub-step of the dislocation model against a listed pair's two passes, one core, the
+  // 92.6 m/s shot at h = 0.4 mm in sph-bench (bench/results/leapfrog_speed.md)
+  constexpr double kPairsPerSubstep = 30;
+  const double cost = static_cast<double>(nl_.pairs()) + kPairsPerSubstep * static_cast<double>(substeps_since_balance_) /
+                                                            static_cast<double>(std::max<long>(1, steps_since_balance_));
   balanced_at_ = clock_.steps;
-  const std::vector<double> pairs = comm_.allgather(static_cast<double>(nl_.pairs()));
-  const std::vector<parallel::Range> next = partitioner_->rebalance(ranges_, pairs);
+  substeps_since_balance_ = steps_since_balance_ = 0;
+  const std::vector<double> costs = comm_.allgather(cost);
+  const std::vector<parallel::Range> next = partitioner_->rebalance(ranges_, costs);
   bool same = true;
   for (std::size_t r = 0; r < next.size(); ++r) same &= next[r].first == ranges_[r].first && next[r].last == ranges_[r].last;
   if (!same) hand_over(next);  // the caller builds the list

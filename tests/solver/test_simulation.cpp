@@ -79,7 +79,7 @@ TEST(RodLattice, ABlockOfIdsIsTheWholeRodsBlock) {
   ASSERT_EQ(lattice.total(), whole.n);
   EXPECT_EQ(lattice.first_of_plane(lattice.planes()), whole.n);
   const std::size_t n = whole.n, plane = lattice.first_of_plane(1);
-  for (const auto [first, last] : std::vector<std::pair<std::size_t, std::size_t>>{
+  for (const auto& [first, last] : std::vector<std::pair<std::size_t, std::size_t>>{
            {0, n}, {0, 1}, {plane, 3 * plane}, {plane - 1, plane + 1}, {n / 3, 2 * n / 3 + 7}, {n - 5, n}, {n, n}}) {
     sph::Particles p;
     lattice.place(p, first, last);

@@ -2,6 +2,8 @@
 // trajectory, bit for bit, as one rank. Every rank also runs the one-rank simulation in-process and
 // compares after gathering. Checks count mismatches instead of asserting, so that no rank leaves a
 // collective call early.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "h5_contents.hpp"
@@ -103,10 +106,13 @@ TEST(Decomposition, SameTrajectoryAsOneRankForEveryIntegratorAndCorrection) {
       EXPECT_FALSE(f1 || f2) << "step " << s;
     }
     EXPECT_GT(dist.neighbour_builds(), 2) << "the halo must be re-planned during the run";
-    const auto& p = dist.particles();  // a rank stores its slab and its halo window, not the rod
+    // A rank stores its slab and its halo window, and the ranks together less than a rod each. (One rank may
+    // hold the rod: on this 610-particle rod the face's sub-steps make the balance cut rank 0's slab to a
+    // third of the mean, thinner than the halo depth, and rank 1's halo window then reaches id 0.)
+    const auto& p = dist.particles();
     EXPECT_LE(p.last - p.first + p.halo.size(), p.n);
     if (world().size() > 1) {
-      EXPECT_LT(p.n, p.total);
+      EXPECT_LT(world().sum(static_cast<long>(p.n)), static_cast<long>(world().size() * p.total));
     }
     EXPECT_EQ(world().sum(static_cast<long>(p.last - p.first)), static_cast<long>(p.total));
     EXPECT_EQ(dist.neighbour_builds(), one.neighbour_builds());
@@ -498,12 +504,33 @@ TEST(Decomposition, AFailureIsReportedAlikeOnEveryRank) {
   EXPECT_NE(f->quantity.find("energy"), std::string::npos) << f->quantity;
 }
 
+// Ranks other than 0 print only their failures, named by rank and test: a check that fails on one
+// rank alone would otherwise show as the exit code and nothing else.
+class RankFailurePrinter : public ::testing::EmptyTestEventListener {
+ public:
+  explicit RankFailurePrinter(int rank) : rank_(rank) {}
+  // (the name is kept at the start: UnitTest's lock is held while a result is reported)
+  void OnTestStart(const ::testing::TestInfo& t) override {
+    test_ = std::string(t.test_suite_name()) + "." + t.name();
+  }
+  void OnTestPartResult(const ::testing::TestPartResult& r) override {
+    if (!r.failed()) return;
+    std::fprintf(stderr, "[rank %d] %s: %s:%d: %s\n", rank_, test_.c_str(), r.file_name() ? r.file_name() : "?",
+                 r.line_number(), r.summary());
+  }
+
+ private:
+  int rank_;
+  std::string test_;
+};
+
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   ::testing::InitGoogleTest(&argc, argv);
-  if (parallel::Comm::world().rank() != 0) {  // one rank prints
+  if (const int rank = parallel::Comm::world().rank(); rank != 0) {  // one rank prints in full
     auto& l = ::testing::UnitTest::GetInstance()->listeners();
     delete l.Release(l.default_result_printer());
+    l.Append(new RankFailurePrinter(rank));
   }
   const int rc = RUN_ALL_TESTS();
   int any = rc;
