@@ -32,8 +32,13 @@ class ExactSum {
   void add(double x) {
     const auto u = std::bit_cast<std::uint64_t>(x);
     const int e = static_cast<int>(u >> 52) & 0x7ff;
-    if (e == 0 || e == 0x7ff) [[unlikely]]
+    if (e == 0 || e == 0x7ff) [[unlikely]] {
+      if (u == 0) {  // +0 inline: most terms of the anvil's sum are (add_special's count, without the call)
+        ++w_[kTerms];
+        return;
+      }
       return add_special(u);
+    }
     const std::int64_t neg = -static_cast<std::int64_t>(u >> 63);
     const auto m = static_cast<std::int64_t>((u & kFraction) | kHidden);
     deposit((m ^ neg) - neg, e - 1);

@@ -184,13 +184,22 @@ std::size_t NeighbourList::list_bytes() const {
 
 namespace {
 constexpr double kFixedPoint = 1099511627776.0;  // 2^40 per metre
+
+// std::llround (halves away from zero) without the call: below 2^52, x - trunc(x) is exact. Larger, infinite or
+// NaN values (a particle far off, which the state check reports) take llround itself.
+inline std::int64_t round_to_integer(double x) {
+  if (!(std::fabs(x) < 0x1p52)) [[unlikely]]
+    return std::llround(x);
+  const double t = std::trunc(x), d = x - t;
+  return static_cast<std::int64_t>(t) + (d >= 0.5) - (d <= -0.5);
+}
 }
 
 void NeighbourList::displacement_sum(const Particles& p, std::int64_t sum[3]) const {
   for (int d = 0; d < 3; ++d) {
     std::int64_t s = 0;  // integers: the sum is exact, so it does not depend on how it is split
 #pragma omp parallel for reduction(+ : s) schedule(static)
-    for (std::size_t i = p.first; i < p.last; ++i) s += std::llround((p.x[d][i] - x_at_build_[d][i]) * kFixedPoint);
+    for (std::size_t i = p.first; i < p.last; ++i) s += round_to_integer((p.x[d][i] - x_at_build_[d][i]) * kFixedPoint);
     sum[d] = s;
   }
 }
