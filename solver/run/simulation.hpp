@@ -147,9 +147,8 @@ class Simulation {
   PhaseTimes times_;
   sph::Particles whole_;  // whole(): the gathered state, on the root
   long whole_at_ = -1;    // the step whole_ holds (the state changes only in step())
-  long balanced_at_ = 0;
-  long substeps_since_balance_ = 0;  // this rank's plasticity sub-steps, over
-  long steps_since_balance_ = 0;     // steps of this process (a restart starts them again)
+  long steps_since_balance_ = 0;     // steps of this process since the slabs were last re-cut (or since the start)
+  long substeps_since_balance_ = 0;  // this rank's plasticity sub-steps over those steps
   std::size_t stats_migrated_ = 0;
   std::size_t stats_placed_ = 0;
 };

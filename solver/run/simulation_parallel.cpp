@@ -78,7 +78,7 @@ void Simulation::update_neighbours() {
   if (scene_.total_lagrangian && !first) return;
   if (!nl_.moved_beyond_skin(p_, [&](std::int64_t* s) { comm_.sum(s, 3); }, [&](bool b) { return comm_.any(b); }))
     return;
-  if (!first && !comm_.serial() && clock_.steps - balanced_at_ >= 50) balance();
+  if (!first && !comm_.serial() && steps_since_balance_ >= 50) balance();
   build_neighbours(p_.x);
 }
 
@@ -94,7 +94,6 @@ void Simulation::balance() {
   constexpr double kPairsPerSubstep = 30;
   const double cost = static_cast<double>(nl_.pairs()) + kPairsPerSubstep * static_cast<double>(substeps_since_balance_) /
                                                             static_cast<double>(std::max<long>(1, steps_since_balance_));
-  balanced_at_ = clock_.steps;
   substeps_since_balance_ = steps_since_balance_ = 0;
   const std::vector<double> costs = comm_.allgather(cost);
   const std::vector<parallel::Range> next = partitioner_->rebalance(ranges_, costs);
