@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "simd/simd.hpp"
 
 #include <omp.h>
 
@@ -16,7 +19,7 @@ namespace annsph::sph {
 
 void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   const std::size_t n = p.n;
-  if (n >= std::size_t{1} << (32 - kWindow))
+  if (n + kBias >= std::size_t{1} << (32 - kMaxLanes))
     throw std::runtime_error("neighbour search: " + std::to_string(n) + " particles stored on one rank, more than a window word indexes");
   // the positions are kept for the displacement test; x may be x_at_build_ itself (a restart)
   if (&x != &x_at_build_)
@@ -121,55 +124,82 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
     }
     return count;
   };
-  // Sorts a particle's new list. Lattice-ordered particles have their neighbours within a few
-  // thousand indices, so a bitmap over that range orders them in linear time (a comparison sort's
-  // branches mispredict); anything wider falls back to std::sort.
-  auto sort_list = [](std::uint32_t* b, std::uint32_t* e, std::vector<std::uint64_t>& bits) {
-    if (e - b < 2) return;
-    const auto [lo, hi] = std::minmax_element(b, e);
-    const std::uint32_t base = *lo, span = *hi - *lo + 1;
-    if (span > 1u << 16) return std::sort(b, e);
-    bits.assign((span + 63) / 64, 0);
-    for (const std::uint32_t* q = b; q != e; ++q) bits[(*q - base) >> 6] |= std::uint64_t{1} << ((*q - base) & 63);
-    std::uint32_t* o = b;
-    for (std::size_t w = 0; w < bits.size(); ++w)
-      for (std::uint64_t word = bits[w]; word; word &= word - 1)
-        *o++ = base + static_cast<std::uint32_t>(64 * w + static_cast<unsigned>(std::countr_zero(word)));
+  // A block's windows: each lane's search, then every partner j of lane l keyed by lane 0's partner j - l, the
+  // lane's bit set in that key's mask. Lattice-ordered particles have their neighbours within a few thousand
+  // indices, so the masks live in an array over the keys' range and a bitmap of the keys used gives them in
+  // ascending order in linear time (a comparison sort's branches mispredict); a wider range (a disordered rod)
+  // sorts (key, lane) pairs instead.
+  const int W = simd::kLanes;
+  static_assert(simd::kLanes <= kMaxLanes);
+  auto block_windows = [&](std::size_t i0, int count, Scratch& s) {
+    std::int64_t lo = std::numeric_limits<std::int64_t>::max(), hi = std::numeric_limits<std::int64_t>::min();
+    std::size_t listed = 0;
+    std::size_t len[kMaxLanes] = {};
+    for (int l = 0; l < count; ++l) {
+      len[l] = visit(i0 + l, s.list[l]);
+      listed += len[l];
+      for (std::size_t q = 0; q < len[l]; ++q) {
+        const std::int64_t key = static_cast<std::int64_t>(s.list[l][q]) - l;
+        lo = std::min(lo, key), hi = std::max(hi, key);
+      }
+    }
+    if (listed == 0) return listed;
+    const std::uint64_t span = static_cast<std::uint64_t>(hi - lo) + 1;
+    auto word = [](std::int64_t key, unsigned mask) {
+      return static_cast<std::uint32_t>(static_cast<std::uint64_t>(key + kBias) << kMaxLanes | mask);
+    };
+    if (span <= 1u << 16) {
+      if (s.masks.size() < span) s.masks.resize(span, 0);
+      s.bits.assign((span + 63) / 64, 0);
+      for (int l = 0; l < count; ++l)
+        for (std::size_t q = 0; q < len[l]; ++q) {
+          const std::uint64_t k = static_cast<std::uint64_t>(static_cast<std::int64_t>(s.list[l][q]) - l - lo);
+          s.masks[k] |= static_cast<std::uint8_t>(1u << l);
+          s.bits[k >> 6] |= std::uint64_t{1} << (k & 63);
+        }
+      for (std::size_t w = 0; w < s.bits.size(); ++w)
+        for (std::uint64_t bw = s.bits[w]; bw; bw &= bw - 1) {
+          const std::size_t k = 64 * w + static_cast<unsigned>(std::countr_zero(bw));
+          s.words.push_back(word(lo + static_cast<std::int64_t>(k), s.masks[k]));
+          s.masks[k] = 0;
+        }
+    } else {
+      s.keyed.clear();
+      for (int l = 0; l < count; ++l)
+        for (std::size_t q = 0; q < len[l]; ++q)
+          s.keyed.push_back(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.list[l][q]) - l - lo) << 3 | l);
+      std::sort(s.keyed.begin(), s.keyed.end());
+      for (std::size_t q = 0; q < s.keyed.size();) {
+        const std::uint64_t k = s.keyed[q] >> 3;
+        unsigned mask = 0;
+        for (; q < s.keyed.size() && s.keyed[q] >> 3 == k; ++q) mask |= 1u << (s.keyed[q] & 7);
+        s.words.push_back(word(lo + static_cast<std::int64_t>(k), mask));
+      }
+    }
+    return listed;
   };
-  // One search per particle, sorted, and turned into windows at once: greedy over the sorted list,
-  // each window starting at the first neighbour not yet covered. The sorted lists are transient (only
-  // the windows are kept); a block's windows are gathered in its thread's buffer and copied into the
-  // block's own storage, which keeps its capacity from the last build.
-  first_ = p.first, last_ = p.last;
-  const std::size_t owned = last_ - first_, nblocks = (owned + kBlock - 1) >> kBlockShift;
-  end_.resize(owned);
-  block_.resize(nblocks);
+  // The windows of kStore blocks are gathered in the thread's buffer and copied into their allocation, which keeps
+  // its capacity from the last build.
+  first_ = p.first, last_ = p.last, lanes_ = W;
+  const std::size_t owned = last_ - first_, nblocks = (owned + W - 1) / W, nstore = (nblocks + kStore - 1) >> kStoreShift;
+  end_.resize(nblocks);
+  store_.resize(nstore);
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
   std::size_t pairs = 0, windows = 0;
 #pragma omp parallel reduction(+ : pairs, windows)
   {
     Scratch& s = scratch_[omp_get_thread_num()];
-    std::vector<std::uint32_t>& list = s.list;
-    std::vector<std::uint32_t>& words = s.words;
-    std::vector<std::uint64_t>& bits = s.bits;
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < nblocks; ++b) {
-      words.clear();
-      const std::size_t k1 = std::min(owned, (b + 1) << kBlockShift);
-      for (std::size_t k = b << kBlockShift; k < k1; ++k) {
-        const std::size_t e = visit(first_ + k, list);
-        sort_list(list.data(), list.data() + e, bits);
-        pairs += e;
-        for (std::size_t q = 0; q < e;) {
-          const std::uint32_t j0 = list[q];
-          std::uint32_t mask = 0;
-          for (; q < e && list[q] < j0 + kWindow; ++q) mask |= 1u << (list[q] - j0);
-          words.push_back(j0 << kWindow | mask);
-        }
-        end_[k] = static_cast<std::uint32_t>(words.size());
+    for (std::size_t a = 0; a < nstore; ++a) {
+      s.words.clear();
+      const std::size_t b1 = std::min(nblocks, (a + 1) << kStoreShift);
+      for (std::size_t b = a << kStoreShift; b < b1; ++b) {
+        const std::size_t i0 = first_ + b * W;
+        pairs += block_windows(i0, static_cast<int>(std::min<std::size_t>(W, last_ - i0)), s);
+        end_[b] = static_cast<std::uint32_t>(s.words.size());
       }
-      block_[b].assign(words.begin(), words.end());
-      windows += words.size();
+      store_[a].assign(s.words.begin(), s.words.end());
+      windows += s.words.size();
     }
   }
   pairs_ = pairs, windows_ = windows;
@@ -177,8 +207,8 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
 }
 
 std::size_t NeighbourList::list_bytes() const {
-  std::size_t b = 4 * end_.capacity() + sizeof(std::vector<std::uint32_t>) * block_.capacity();
-  for (const auto& v : block_) b += 4 * v.capacity();
+  std::size_t b = 4 * end_.capacity() + sizeof(std::vector<std::uint32_t>) * store_.capacity();
+  for (const auto& v : store_) b += 4 * v.capacity();
   return b;
 }
 
@@ -222,10 +252,12 @@ bool NeighbourList::moved(const Particles& p, const double c[3]) const {
 
 std::vector<std::uint32_t> NeighbourList::neighbours(std::size_t i) const {
   std::vector<std::uint32_t> out;
-  const Windows ws = windows_of(i);
+  if (i < first_ || i >= last_) return out;
+  const std::size_t b = (i - first_) / static_cast<std::size_t>(lanes_);
+  const int l = static_cast<int>(i - block_first(b));
+  const Windows ws = windows_of_block(b);
   for (const std::uint32_t* w = ws.begin; w != ws.end; ++w)
-    for (int l = 0; l < kWindow; ++l)
-      if ((window_mask(*w) >> l) & 1) out.push_back(window_first(*w) + static_cast<std::uint32_t>(l));
+    if ((window_mask(*w) >> l) & 1) out.push_back(static_cast<std::uint32_t>(window_first(*w) + l));
   return out;
 }
 

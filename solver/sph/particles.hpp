@@ -51,19 +51,20 @@ struct Particles {
   void resize(std::size_t count);
 };
 
-// N per-particle columns in one block, each padded past n so that a window of neighbours starting near
-// the end stays inside (sph/rates.cpp loads a window of consecutive particles with one vector load).
+// N per-particle columns in one block, each padded on both sides so that a window of neighbours starting up to
+// kPad - 1 before particle 0 or ending up to kPad - 1 past the last stays inside (sph/rates.cpp loads the partners of
+// a block of consecutive particles with one vector load, which may start before 0: neighbour_list.hpp).
 template <int N>
 struct PaddedColumns {
   static constexpr std::size_t kPad = 8;
   std::size_t stride = 0;
   std::vector<double> data;
-  double* operator[](int k) { return data.data() + k * stride; }
-  const double* operator[](int k) const { return data.data() + k * stride; }
+  double* operator[](int k) { return data.data() + k * stride + kPad; }
+  const double* operator[](int k) const { return data.data() + k * stride + kPad; }
   // sized for n particles, every entry 0; false (and nothing touched) when it already was
   bool resize(std::size_t n) {
-    if (stride == n + kPad) return false;
-    stride = n + kPad;
+    if (stride == n + 2 * kPad) return false;
+    stride = n + 2 * kPad;
     data.assign(N * stride, 0.0);
     return true;
   }
@@ -79,8 +80,8 @@ struct PairFields : PaddedColumns<10 + NT> {
   static_assert(count == 10 + NT);
   void resize(std::size_t n) {
     if (!PaddedColumns<10 + NT>::resize(n)) return;
-    for (int f : {x, y, z}) std::fill_n((*this)[f], this->stride, 1e30);
-    for (int f : {rho, inv_rho}) std::fill_n((*this)[f], this->stride, 1.0);
+    for (int f : {x, y, z}) std::fill_n((*this)[f] - this->kPad, this->stride, 1e30);
+    for (int f : {rho, inv_rho}) std::fill_n((*this)[f] - this->kPad, this->stride, 1.0);
   }
 };
 

@@ -1,6 +1,8 @@
 #include "rates.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
@@ -106,24 +108,25 @@ bool inverse_moment(const double Gm[9], double A[9]) {
   return true;
 }
 
-// One pass over every particle's neighbours; Force and Kin select which sums it forms, so the
-// fused and the split calls share one copy of the pair arithmetic. The neighbours come in windows
-// of kWindow consecutive indices (neighbour_list.hpp), one or two per SIMD vector (sph/pair_lanes.hpp; the lanes of
-// non-neighbours and pairs beyond 2h get f = 0, and every contribution carries f); each lane
-// accumulates its own partial sums, added at the end. The order of every sum is fixed by the
-// particle's windows, so the result does not depend on the thread or rank count. Moment adds the
-// sums of G that a gradient correction needs (6 accumulators the default does without); the mass
-// multiplies the sums of (32) and (37) once, after the loop.
-template <class Lanes, bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Rec, int NT>
+// One pass over every block of owned particles and its windows; Force and Kin select which sums it forms, so the
+// fused and the split calls share one copy of the pair arithmetic. A vector holds a block of consecutive particles
+// and a window their partners at one offset (neighbour_list.hpp, sph/pair_lanes.hpp): the lanes a window does not
+// list get f = 0, and every contribution carries f. Each lane accumulates its own particle's sums, pair by pair in
+// ascending partner index, so the result does not depend on the thread or rank count, nor on the block a particle
+// falls in. Moment adds the sums of G that a gradient correction needs (6 accumulators the default does without);
+// the mass multiplies the sums of (32) and (37) once, after the loop.
+template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Rec, int NT>
 void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
-  using V = typename Lanes::V;
-  static_assert(!Mirror || Lanes::kWindows == 1, "the mirror's images are summed one window at a time");
+  using Lanes = BlockLanes;
+  using V = Lanes::V;
+  constexpr int W = Lanes::kWidth;
+  if (nl.lanes() != W) throw std::logic_error("pair sums: the neighbour list was built for another vector width");
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
   // (34) with alpha, beta (CustomAV): theta (alpha (c_a + c_b) + 2 beta theta) / (rho_a + rho_b); the defaults
-  // (1, 2) run (34)'s own expression in their own instance, which keeps their results bit for bit
+  // (1, 2) run (34)'s own expression in their own instance
   const double av_a = p.av_alpha, av_2b = 2 * p.av_beta;
   const double *const X = pd[F::x], *const Y = pd[F::y], *const Z = pd[F::z];
   const double *const VX = pd[F::vx], *const VY = pd[F::vy], *const VZ = pd[F::vz];
@@ -132,32 +135,38 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
   for (int q = 0; q < NT; ++q) TT[q] = pd[F::T0 + q];
   const double* SD[6];  // (34c) only
   for (int k = 0; k < 6; ++k) SD[k] = Rec ? out.strain_pack[k] : nullptr;
-  const typename Lanes::Masks masks;
+  const Lanes::Masks masks;
+  const std::size_t nb = nl.blocks();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = p.first; i < p.last; ++i) {
-    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i];
-    const double ri = RHO[i], Pi = PP[i], ci = CC[i], inv_ri = IR[i];
-    double Ti[9];
-    for (int q = 0; q < 9; ++q) Ti[q] = TT[slot<NT>(q)][i];
-    double Di[6] = {0, 0, 0, 0, 0, 0};
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::size_t i0 = nl.block_first(b);
+    const int count = static_cast<int>(std::min<std::size_t>(W, p.last - i0));
+    const auto own = [i0](const double* f) { return Lanes::load(f, static_cast<std::ptrdiff_t>(i0)); };
+    const V xi = own(X), yi = own(Y), zi = own(Z), vxi = own(VX), vyi = own(VY), vzi = own(VZ);
+    const V ri = own(RHO), Pi = own(PP), ci = own(CC), inv_ri = own(IR);
+    V Ti[9];
+    for (int q = 0; q < 9; ++q) Ti[q] = own(TT[slot<NT>(q)]);
+    V Di[6] = {0, 0, 0, 0, 0, 0};
     if constexpr (Rec)
-      for (int k = 0; k < 6; ++k) Di[k] = SD[k][i];
+      for (int k = 0; k < 6; ++k) Di[k] = own(SD[k]);
     V drho = 0, dE = 0, dEv = 0, ax = 0, ay = 0, az = 0;
     V L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
     V G0 = 0, G1 = 0, G2 = 0, G4 = 0, G5 = 0, G8 = 0;  // G is symmetric
-    const NeighbourList::Windows ws = nl.windows_of(i);
-    const std::size_t nw = static_cast<std::size_t>(ws.end - ws.begin);
-    for (std::size_t k = 0; k < nw; k += Lanes::kWindows) {
-      // a lone last window shares its vector with an empty one
-      const bool two = Lanes::kWindows == 2 && k + 1 < nw;
-      const std::uint32_t wa = ws.begin[k], wb = two ? ws.begin[k + 1] : wa;
-      const std::uint32_t j = NeighbourList::window_first(wa), j2 = NeighbourList::window_first(wb);
-      const unsigned m1 = NeighbourList::window_mask(wa), m2 = two ? NeighbourList::window_mask(wb) : 0u;
-      const auto load = [j, j2](const double* f) { return Lanes::load(f, j, j2); };
-      const V dx = xi - load(X), dy = yi - load(Y), dz = zi - load(Z);
-      // lanes that are not neighbours (the particle itself, say) get f = 0
-      const V r2 = Lanes::listed(masks, dx * dx + dy * dy + dz * dz, V(4 * rmax2), m1, m2);
-      const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi - load(VZ);
+    // The pairs of the block's lanes with the partners from j on (lane l: j + l), in the lanes of `listed`. Image:
+    // the partners' images in the anvil plane z = 0 (model.md §6.7), with -z, -v_z and R T R (R = diag(1, 1, -1):
+    // T's xz, yz, zx, zy and D's xz, yz change sign).
+    const auto pairs_at = [&]<bool Image>(std::ptrdiff_t j, unsigned listed) {
+      const auto load = [j](const double* f) { return Lanes::load(f, j); };
+      const auto load_T = [&](int k) {
+        const V t = load(TT[slot<NT>(k)]);
+        if constexpr (Image) return k == 2 || k == 5 || k == 6 || k == 7 ? V(-t) : t;
+        else return t;
+      };
+      const V zj = load(Z), vzj = load(VZ);
+      const V dx = xi - load(X), dy = yi - load(Y), dz = Image ? zi + zj : zi - zj;
+      // lanes that are not listed get f = 0
+      const V r2 = Lanes::listed(masks, dx * dx + dy * dy + dz * dz, V(4 * rmax2), listed);
+      const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = Image ? vzi + vzj : vzi - vzj;
       const V vx = dvx * dx + dvy * dy + dvz * dz;
       const V rj = load(RHO), inv_rj = load(IR);
       // (31), the cubic spline's f
@@ -166,10 +175,12 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const V f = fs * shape;
       // (34), (35): approaching pairs only; (34c) at the pair's midpoint
       V va = vx;
-      if constexpr (Rec)
+      if constexpr (Rec) {
+        const V s2 = load(SD[2]), s4 = load(SD[4]);
         va = midpoint_approach(vx, slope(Di[0], Di[1], Di[2], Di[3], Di[4], Di[5], dx, dy, dz),
-                               slope(load(SD[0]), load(SD[1]), load(SD[2]), load(SD[3]), load(SD[4]), load(SD[5]), dx,
-                                     dy, dz));
+                               slope(load(SD[0]), load(SD[1]), Image ? V(-s2) : s2, load(SD[3]), Image ? V(-s4) : s4,
+                                     load(SD[5]), dx, dy, dz));
+      }
       const V theta = simd::select(va >= 0, V(0), -h * va / (r2 + eps2));
       const V Theta = [&] {
         if constexpr (CustomAV) return theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
@@ -179,12 +190,9 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       const V mf = m * f;
       if constexpr (Force) {
         // (33) with the correction: (T_a + T_b) x_ab / (rho_a rho_b) - Theta x_ab, T = sigma A
-        const V t0 = (Ti[0] + load(TT[slot<NT>(0)])) * inv - Theta, t1 = (Ti[1] + load(TT[slot<NT>(1)])) * inv,
-                t2 = (Ti[2] + load(TT[slot<NT>(2)])) * inv;
-        const V t3 = (Ti[3] + load(TT[slot<NT>(3)])) * inv, t4 = (Ti[4] + load(TT[slot<NT>(4)])) * inv - Theta,
-                t5 = (Ti[5] + load(TT[slot<NT>(5)])) * inv;
-        const V t6 = (Ti[6] + load(TT[slot<NT>(6)])) * inv, t7 = (Ti[7] + load(TT[slot<NT>(7)])) * inv,
-                t8 = (Ti[8] + load(TT[slot<NT>(8)])) * inv - Theta;
+        const V t0 = (Ti[0] + load_T(0)) * inv - Theta, t1 = (Ti[1] + load_T(1)) * inv, t2 = (Ti[2] + load_T(2)) * inv;
+        const V t3 = (Ti[3] + load_T(3)) * inv, t4 = (Ti[4] + load_T(4)) * inv - Theta, t5 = (Ti[5] + load_T(5)) * inv;
+        const V t6 = (Ti[6] + load_T(6)) * inv, t7 = (Ti[7] + load_T(7)) * inv, t8 = (Ti[8] + load_T(8)) * inv - Theta;
         ax += mf * (t0 * dx + t1 * dy + t2 * dz);
         ay += mf * (t3 * dx + t4 * dy + t5 * dz);
         az += mf * (t6 * dx + t7 * dy + t8 * dz);
@@ -201,90 +209,63 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
         L6 -= wz * dvx, L7 -= wz * dvy, L8 -= wz * dvz;
         if constexpr (Moment) G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
       }
-    }
-    // The mirror anvil (model.md §6.7): the images in the plane z = 0 of i's neighbours, and i's own, within 2h of
-    // i. An image is never nearer than its particle (every centre is above the plane), so i's list holds every
-    // image in reach. An image has -z, -v_z and R T R (R = diag(1, 1, -1): T's xz, yz, zx, zy change sign); the
-    // sums are the window's above with those, written out apart so that the scenes without a mirror keep their
-    // arithmetic bit for bit (SphSums.MirrorAnvilEqualsTheRodAndItsReflection holds the two copies together).
+    };
+    const NeighbourList::Windows ws = nl.windows_of_block(b);
+    for (const std::uint32_t* w = ws.begin; w != ws.end; ++w)
+      pairs_at.template operator()<false>(NeighbourList::window_first(*w), NeighbourList::window_mask(*w));
+    // The mirror anvil: the images of the neighbours of the block's particles within 2h of the plane, and their own
+    // images. An image is never nearer than its particle (every centre is above the plane), so the lists hold every
+    // image in reach.
     if constexpr (Mirror) {
-      const auto image_window = [&](const std::uint32_t j, const unsigned listed) {
-        const auto load = [j](const double* f) { return Lanes::load(f, j, j); };
-        const auto load_T = [&](int k) {
-          const V t = load(TT[slot<NT>(k)]);
-          return k == 2 || k == 5 || k == 6 || k == 7 ? V(-t) : t;
-        };
-        const V dx = xi - load(X), dy = yi - load(Y), dz = zi + load(Z);
-        const V r2 = Lanes::listed(masks, dx * dx + dy * dy + dz * dz, V(4 * rmax2), listed, 0);
-        const V dvx = vxi - load(VX), dvy = vyi - load(VY), dvz = vzi + load(VZ);
-        const V vx = dvx * dx + dvy * dy + dvz * dz;
-        const V rj = load(RHO), inv_rj = load(IR);
-        const V q = simd::sqrt(r2) * inv_h, w2 = 2 - q;
-        const V shape = simd::select(r2 >= rmax2, V(0), simd::select(q > 1, -w2 * w2 / q, 3 * q - 4));
-        const V f = fs * shape;
-        V va = vx;
-        if constexpr (Rec) {  // the image's D is R D R: xz and yz change sign
-          va = midpoint_approach(vx, slope(Di[0], Di[1], Di[2], Di[3], Di[4], Di[5], dx, dy, dz),
-                                 slope(load(SD[0]), load(SD[1]), V(-load(SD[2])), load(SD[3]), V(-load(SD[4])),
-                                       load(SD[5]), dx, dy, dz));
-        }
-        const V theta = simd::select(va >= 0, V(0), -h * va / (r2 + eps2));
-        const V Theta = theta * (av_a * (ci + load(CC)) + av_2b * theta) / (ri + rj);
-        const V inv = inv_ri * inv_rj;
-        const V mf = m * f;
-        if constexpr (Force) {
-          V t[9];
-          for (int k = 0; k < 9; ++k) t[k] = (Ti[k] + load_T(k)) * inv - (k % 4 == 0 ? Theta : V(0));
-          ax += mf * (t[0] * dx + t[1] * dy + t[2] * dz);
-          ay += mf * (t[3] * dx + t[4] * dy + t[5] * dz);
-          az += mf * (t[6] * dx + t[7] * dy + t[8] * dz);
-        }
-        if constexpr (Kin) {
-          drho += vx * f;
-          dE += 0.5 * mf * (Pi + load(PP)) * inv * vx;
-          dEv += 0.5 * mf * Theta * vx;
-          const V wj = inv_rj * f;
-          const V wx = wj * dx, wy = wj * dy, wz = wj * dz;
-          L0 -= wx * dvx, L1 -= wx * dvy, L2 -= wx * dvz;
-          L3 -= wy * dvx, L4 -= wy * dvy, L5 -= wy * dvz;
-          L6 -= wz * dvx, L7 -= wz * dvy, L8 -= wz * dvz;
-          if constexpr (Moment) G0 += wx * dx, G1 += wx * dy, G2 += wx * dz, G4 += wy * dy, G5 += wy * dz, G8 += wz * dz;
-        }
-      };
-      if (zi < 2 * h) {
+      unsigned near = 0;
+      for (int l = 0; l < count; ++l) near |= (Z[i0 + l] < 2 * h ? 1u : 0u) << l;
+      if (near) {
         for (const std::uint32_t* w = ws.begin; w != ws.end; ++w)
-          image_window(NeighbourList::window_first(*w), NeighbourList::window_mask(*w));
-        image_window(static_cast<std::uint32_t>(i), 1u);
+          if (const unsigned listed = NeighbourList::window_mask(*w) & near)
+            pairs_at.template operator()<true>(NeighbourList::window_first(*w), listed);
+        pairs_at.template operator()<true>(static_cast<std::ptrdiff_t>(i0), near);
       }
     }
+    // each lane's sums, finished particle by particle
+    const auto lanes = [](const V& v, double* o) { v.copy_to(o, simd::stdx::element_aligned); };
     if constexpr (Force) {
-      out.dv[0][i] = simd::sum(ax), out.dv[1][i] = simd::sum(ay), out.dv[2][i] = simd::sum(az);
+      double a[3][W];
+      lanes(ax, a[0]), lanes(ay, a[1]), lanes(az, a[2]);
+      for (int l = 0; l < count; ++l)
+        for (int d = 0; d < 3; ++d) out.dv[d][i0 + l] = a[d][l];
     }
     if constexpr (Kin) {
-      double L[9] = {m * simd::sum(L0), m * simd::sum(L1), m * simd::sum(L2),
-                     m * simd::sum(L3), m * simd::sum(L4), m * simd::sum(L5),
-                     m * simd::sum(L6), m * simd::sum(L7), m * simd::sum(L8)};
-      const double g0 = m * simd::sum(G0), g1 = m * simd::sum(G1), g2 = m * simd::sum(G2),
-                   g4 = m * simd::sum(G4), g5 = m * simd::sum(G5), g8 = m * simd::sum(G8);
-      const double Gm[9] = {g0, g1, g2, g1, g4, g5, g2, g5, g8};
-      double drho_i = m * simd::sum(drho), dE_i = simd::sum(dE);
-      double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-      if (Moment && inverse_moment(Gm, A)) {
-        double Lc[9];
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) Lc[3 * r + c] = A[3 * r] * L[c] + A[3 * r + 1] * L[3 + c] + A[3 * r + 2] * L[6 + c];
-        for (int k = 0; k < 9; ++k) L[k] = Lc[k];
-        if (correction == Correction::consistent) {  // rates that match the corrected force (header)
-          const double divv = L[0] + L[4] + L[8];
-          drho_i = -ri * divv;
-          dE_i = -Pi / ri * divv;
+      double sL[9][W], sG[6][W], sd[3][W], sr[W];
+      lanes(L0, sL[0]), lanes(L1, sL[1]), lanes(L2, sL[2]), lanes(L3, sL[3]), lanes(L4, sL[4]);
+      lanes(L5, sL[5]), lanes(L6, sL[6]), lanes(L7, sL[7]), lanes(L8, sL[8]);
+      lanes(G0, sG[0]), lanes(G1, sG[1]), lanes(G2, sG[2]), lanes(G4, sG[3]), lanes(G5, sG[4]), lanes(G8, sG[5]);
+      lanes(drho, sd[0]), lanes(dE, sd[1]), lanes(dEv, sd[2]), lanes(ri, sr);
+      for (int l = 0; l < count; ++l) {
+        const std::size_t i = i0 + l;
+        double L[9];
+        for (int k = 0; k < 9; ++k) L[k] = m * sL[k][l];
+        const double g0 = m * sG[0][l], g1 = m * sG[1][l], g2 = m * sG[2][l], g4 = m * sG[3][l], g5 = m * sG[4][l],
+                     g8 = m * sG[5][l];
+        const double Gm[9] = {g0, g1, g2, g1, g4, g5, g2, g5, g8};
+        double drho_i = m * sd[0][l], dE_i = sd[1][l];
+        double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        if (Moment && inverse_moment(Gm, A)) {
+          double Lc[9];
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) Lc[3 * r + c] = A[3 * r] * L[c] + A[3 * r + 1] * L[3 + c] + A[3 * r + 2] * L[6 + c];
+          for (int k = 0; k < 9; ++k) L[k] = Lc[k];
+          if (correction == Correction::consistent) {  // rates that match the corrected force (header)
+            const double divv = L[0] + L[4] + L[8];
+            drho_i = -sr[l] * divv;
+            dE_i = -PP[i] / sr[l] * divv;
+          }
         }
+        out.drho[i] = drho_i;
+        out.dE[i] = dE_i + sd[2][l];
+        for (int k = 0; k < 9; ++k) out.L[k][i] = L[k];
+        if constexpr (Moment)  // (A is allocated only with a correction)
+          for (int k = 0; k < 9; ++k) out.A[k][i] = A[k];
       }
-      out.drho[i] = drho_i;
-      out.dE[i] = dE_i + simd::sum(dEv);
-      for (int k = 0; k < 9; ++k) out.L[k][i] = L[k];
-      if constexpr (Moment)  // (A is allocated only with a correction)
-        for (int k = 0; k < 9; ++k) out.A[k][i] = A[k];
     }
   }
 }
@@ -313,11 +294,10 @@ void pair_pass(const Particles& p, const NeighbourList& nl, Correction correctio
       with_flag(p.av_reconstruct, [&](auto rec) {
         if constexpr (split) {
           with_flag(p.mirror_anvil, [&](auto mirror) {
-            using Lanes = std::conditional_t<mirror(), OneWindowLanes, WideLanes>;
-            pair_pass<Lanes, Force, Kin, moment(), custom(), mirror(), rec()>(p, nl, correction, pd, out);
+            pair_pass<Force, Kin, moment(), custom(), mirror(), rec()>(p, nl, correction, pd, out);
           });
         } else {
-          pair_pass<WideLanes, Force, Kin, moment(), custom(), false, rec()>(p, nl, correction, pd, out);
+          pair_pass<Force, Kin, moment(), custom(), false, rec()>(p, nl, correction, pd, out);
         }
       });
     });

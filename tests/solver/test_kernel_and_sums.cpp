@@ -266,6 +266,58 @@ double slope_along(const Particles& p, std::size_t i, const double x[3]) {
 // rod and its reflection as real particles (x_z, v_z, and the stress's xz and yz components change sign), for
 // every correction and for the mid-step geometry of the leapfrog step (there with the reconstructed viscosity (34c)),
 // on a disordered block with random fields.
+// A block's lanes each sum their own particle's pairs in ascending partner order (sph/pair_lanes.hpp), so a
+// particle's rates must not depend on which block or lane it falls in: owning the rod from particle s on shifts every
+// particle's lane, and the rates of the particles owned both times must agree bit for bit, with and without the
+// moment sums, the mirror's images and the reconstructed viscosity, on one thread and three.
+TEST(SphSums, RatesDoNotDependOnTheBlockOrLaneOfAParticle) {
+  const double h = 1e-3;
+  const int threads = omp_get_max_threads();
+  for (const bool ordered : {true, false}) {
+    Particles p0 = disordered_block(h, ordered, 17);
+    random_strain_rates(p0, 19);
+    for (const bool mirror : {false, true})
+      for (const Correction corr : {Correction::none, Correction::velocity_gradient, Correction::consistent}) {
+        SCOPED_TRACE("ordered " + std::to_string(ordered) + ", mirror " + std::to_string(mirror) + ", correction " +
+                     std::to_string(static_cast<int>(corr)));
+        Particles p = p0;
+        p.mirror_anvil = mirror;
+        p.av_reconstruct = corr != Correction::consistent;
+        // the halo's gradient correction A comes from its owner (the solver exchanges it): here from the reference
+        const auto rates_from = [&](std::size_t first, int t, const Rates* owner) {
+          omp_set_num_threads(t);
+          p.first = first;
+          p.halo.clear();
+          for (std::size_t i = 0; i < first; ++i) p.halo.push_back(static_cast<std::uint32_t>(i));
+          NeighbourList nl(0.2 * h);
+          nl.build(p);
+          Rates r;
+          r.resize(p.n, corr != Correction::none);
+          compute_kinematics(p, nl, corr, 1e-6, r);
+          if (owner && corr != Correction::none)
+            for (int k = 0; k < 9; ++k)
+              for (std::size_t i = 0; i < first; ++i) r.A[k][i] = owner->A[k][i];
+          compute_forces(p, nl, true, corr, r);
+          return r;
+        };
+        const Rates ref = rates_from(0, 1, nullptr);
+        for (const std::size_t first : {1, 3, 6})
+          for (const int t : {1, 3}) {
+            const Rates r = rates_from(first, t, &ref);
+            std::size_t differ = 0;
+            for (std::size_t i = first; i < p.n; ++i) {
+              bool same = r.drho[i] == ref.drho[i] && r.dE[i] == ref.dE[i];
+              for (int d = 0; d < 3; ++d) same = same && r.dv[d][i] == ref.dv[d][i];
+              for (int k = 0; k < 9; ++k) same = same && r.L[k][i] == ref.L[k][i];
+              differ += !same;
+            }
+            EXPECT_EQ(differ, 0u) << "owned from " << first << ", " << t << " thread(s)";
+          }
+      }
+  }
+  omp_set_num_threads(threads);
+}
+
 TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
   const double h = 1e-3;
   Particles p0 = disordered_block(h, true, 11);
