@@ -115,8 +115,10 @@ bool inverse_moment(const double Gm[9], double A[9]) {
 // ascending partner index, so the result does not depend on the thread or rank count, nor on the block a particle
 // falls in. Moment adds the sums of G that a gradient correction needs (6 accumulators the default does without);
 // the mass multiplies the sums of (32) and (37) once, after the loop.
+// flatten: without it GCC 12 leaves fixed_size's per-element operations (the levels whose vectors hold fewer than
+// simd::kLanes doubles) as calls in a loop body this long, which costs those levels a factor of 10.
 template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Rec, int NT>
-void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
+[[gnu::flatten]] void pair_pass(const Particles& p, const NeighbourList& nl, Correction correction, const PairFields<NT>& pd,
                Rates& out) {
   using F = PairFields<NT>;
   using Lanes = BlockLanes;
