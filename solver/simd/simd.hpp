@@ -5,8 +5,8 @@
 //    the tests and the scalar tools) or RealV (kLanes consecutive particles in one vector, what
 //    the solver runs). Branches become select() and loops whose length differs per particle run
 //    until any() lane is left, with the finished lanes frozen;
-//  - the SPH pair sums (sph/rates.cpp), one or two windows of neighbour indices per vector
-//    (sph/pair_lanes.hpp).
+//  - the SPH pair sums (sph/rates.cpp), a block of consecutive particles per vector and their
+//    partners at one offset (sph/pair_lanes.hpp).
 // Every operation is element-wise, so a particle's result does not depend on which lane or block
 // it was computed in; sum() adds a vector's lanes in one fixed order.
 #include <algorithm>

@@ -67,6 +67,8 @@ class NeighbourList {
   std::vector<std::uint32_t> neighbours(std::size_t i) const;
   std::size_t pairs() const { return pairs_; }  // listed (i, j), both directions
   int lanes() const { return lanes_; }          // particles per block
+  // true if the blocks cover p's owned range (a list built for it, not since re-cut or migrated)
+  bool covers(const Particles& p) const { return first_ == p.first && last_ == p.last && built_for(p); }
   // the blocks: block b holds the owned particles [first + b lanes, first + (b + 1) lanes) (fewer in the last)
   std::size_t blocks() const { return end_.size(); }
   std::size_t block_first(std::size_t b) const { return first_ + b * static_cast<std::size_t>(lanes_); }

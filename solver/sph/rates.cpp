@@ -125,6 +125,7 @@ template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Re
   using V = Lanes::V;
   constexpr int W = Lanes::kWidth;
   if (nl.lanes() != W) throw std::logic_error("pair sums: the neighbour list was built for another vector width");
+  if (!nl.covers(p)) throw std::logic_error("pair sums: the neighbour list was built for another owned range");
   const double m = p.mass, h = p.h, h2 = h * h, rmax2 = 4 * h2, inv_h = 1 / h, eps2 = 0.01 * h2;
   const double fs = kernel_f_prefactor(h) * p.kernel_scale;
   // (34) with alpha, beta (CustomAV): theta (alpha (c_a + c_b) + 2 beta theta) / (rho_a + rho_b); the defaults

@@ -176,6 +176,48 @@ TEST(SphSums, NeighbourListsAreExactPerParticleForAnyThreadCountAndOwnedRange) {
   omp_set_num_threads(threads);
 }
 
+// A block whose particles have neighbours more than 2^16 indices away takes the list's sorted path instead of the
+// bitmap over the keys' range (neighbour_list.cpp): a cluster whose first half has ids 0... and second half ids
+// 70000..., among isolated particles far apart. Its lists must be exactly the brute-force ones, in ascending order.
+TEST(SphSums, NeighbourListsOfIdsFarApartAreExact) {
+  const double h = 1e-3, rc = 2.3 * h;
+  constexpr std::size_t kSecond = 70000, kHalf = 1000, kN = kSecond + kHalf;
+  Particles p;
+  p.resize(kN);
+  p.h = h;
+  std::vector<std::size_t> cluster;
+  for (std::size_t k = 0; k < 2 * kHalf; ++k) {
+    const double x[3] = {0.9 * h * static_cast<double>(k % 10), 0.9 * h * static_cast<double>((k / 10) % 10),
+                         0.9 * h * static_cast<double>(k / 100)};
+    // the halves interleaved in space: k even in the first, odd in the second
+    const std::size_t id = k % 2 == 0 ? k / 2 : kSecond + k / 2;
+    for (int d = 0; d < 3; ++d) p.x[d][id] = x[d];
+    cluster.push_back(id);
+  }
+  std::size_t isolated = 0;
+  for (std::size_t i = kHalf; i < kSecond; ++i, ++isolated) {  // a grid 3h apart beside the cluster
+    p.x[0][i] = 0.05 + 3 * h * static_cast<double>(isolated % 40);
+    p.x[1][i] = 3 * h * static_cast<double>((isolated / 40) % 40);
+    p.x[2][i] = 3 * h * static_cast<double>(isolated / 1600);
+  }
+  NeighbourList nl(0.3 * h);
+  nl.build(p);
+  std::size_t pairs = 0;
+  for (const std::size_t i : cluster) {
+    std::vector<std::uint32_t> brute;
+    for (std::size_t j = 0; j < kN; ++j) {
+      const double dx = p.x[0][i] - p.x[0][j], dy = p.x[1][i] - p.x[1][j], dz = p.x[2][i] - p.x[2][j];
+      if (j != i && dx * dx + dy * dy + dz * dz < rc * rc) brute.push_back(static_cast<std::uint32_t>(j));
+    }
+    ASSERT_FALSE(brute.empty());
+    ASSERT_GT(brute.back(), kSecond - 1) << "particle " << i << ": no neighbour in the far half";
+    pairs += brute.size();
+    ASSERT_EQ(nl.neighbours(i), brute) << "particle " << i;
+  }
+  for (std::size_t i = kHalf; i < kSecond; ++i) ASSERT_TRUE(nl.neighbours(i).empty()) << "isolated particle " << i;
+  EXPECT_EQ(nl.pairs(), pairs);
+}
+
 namespace {
 // A disordered block: the lattice jittered, in a shuffled order unless `ordered` (so the windows
 // hold one neighbour each, the worst case), with random velocities, pressures and deviators.
@@ -262,10 +304,6 @@ double slope_along(const Particles& p, std::size_t i, const double x[3]) {
 }
 }  // namespace
 
-// The mirror anvil (model.md §6.7) is the rod's reflection in the plane z = 0: its sums must equal those of the
-// rod and its reflection as real particles (x_z, v_z, and the stress's xz and yz components change sign), for
-// every correction and for the mid-step geometry of the leapfrog step (there with the reconstructed viscosity (34c)),
-// on a disordered block with random fields.
 // A block's lanes each sum their own particle's pairs in ascending partner order (sph/pair_lanes.hpp), so a
 // particle's rates must not depend on which block or lane it falls in: owning the rod from particle s on shifts every
 // particle's lane, and the rates of the particles owned both times must agree bit for bit, with and without the
@@ -318,6 +356,10 @@ TEST(SphSums, RatesDoNotDependOnTheBlockOrLaneOfAParticle) {
   omp_set_num_threads(threads);
 }
 
+// The mirror anvil (model.md §6.7) is the rod's reflection in the plane z = 0: its sums must equal those of the
+// rod and its reflection as real particles (x_z, v_z, and the stress's xz and yz components change sign), for
+// every correction and for the mid-step geometry of the leapfrog step (there with the reconstructed viscosity (34c)),
+// on a disordered block with random fields.
 TEST(SphSums, MirrorAnvilEqualsTheRodAndItsReflection) {
   const double h = 1e-3;
   Particles p0 = disordered_block(h, true, 11);
