@@ -132,48 +132,46 @@ void NeighbourList::build_at(const Particles& p, const Vec3Field& x) {
   const int W = simd::kLanes;
   static_assert(simd::kLanes <= kMaxLanes);
   auto block_windows = [&](std::size_t i0, int count, Scratch& s) {
-    std::int64_t lo = std::numeric_limits<std::int64_t>::max(), hi = std::numeric_limits<std::int64_t>::min();
+    // each lane's neighbours j turned in place into their keys j - l + kBias (>= 1; below 2^24 by the check above)
+    std::uint32_t lo = std::numeric_limits<std::uint32_t>::max(), hi = 0;
     std::size_t listed = 0;
     std::size_t len[kMaxLanes] = {};
     for (int l = 0; l < count; ++l) {
       len[l] = visit(i0 + l, s.list[l]);
       listed += len[l];
       for (std::size_t q = 0; q < len[l]; ++q) {
-        const std::int64_t key = static_cast<std::int64_t>(s.list[l][q]) - l;
+        const std::uint32_t key = s.list[l][q] + static_cast<std::uint32_t>(kBias - l);
+        s.list[l][q] = key;
         lo = std::min(lo, key), hi = std::max(hi, key);
       }
     }
     if (listed == 0) return listed;
-    const std::uint64_t span = static_cast<std::uint64_t>(hi - lo) + 1;
-    auto word = [](std::int64_t key, unsigned mask) {
-      return static_cast<std::uint32_t>(static_cast<std::uint64_t>(key + kBias) << kMaxLanes | mask);
-    };
+    const std::size_t span = std::size_t{hi - lo} + 1;
     if (span <= 1u << 16) {
       if (s.masks.size() < span) s.masks.resize(span, 0);
       s.bits.assign((span + 63) / 64, 0);
       for (int l = 0; l < count; ++l)
         for (std::size_t q = 0; q < len[l]; ++q) {
-          const std::uint64_t k = static_cast<std::uint64_t>(static_cast<std::int64_t>(s.list[l][q]) - l - lo);
+          const std::uint32_t k = s.list[l][q] - lo;
           s.masks[k] |= static_cast<std::uint8_t>(1u << l);
           s.bits[k >> 6] |= std::uint64_t{1} << (k & 63);
         }
       for (std::size_t w = 0; w < s.bits.size(); ++w)
         for (std::uint64_t bw = s.bits[w]; bw; bw &= bw - 1) {
           const std::size_t k = 64 * w + static_cast<unsigned>(std::countr_zero(bw));
-          s.words.push_back(word(lo + static_cast<std::int64_t>(k), s.masks[k]));
+          s.words.push_back((lo + static_cast<std::uint32_t>(k)) << kMaxLanes | s.masks[k]);
           s.masks[k] = 0;
         }
     } else {
       s.keyed.clear();
       for (int l = 0; l < count; ++l)
-        for (std::size_t q = 0; q < len[l]; ++q)
-          s.keyed.push_back(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.list[l][q]) - l - lo) << 3 | l);
+        for (std::size_t q = 0; q < len[l]; ++q) s.keyed.push_back(std::uint64_t{s.list[l][q]} << 3 | static_cast<unsigned>(l));
       std::sort(s.keyed.begin(), s.keyed.end());
       for (std::size_t q = 0; q < s.keyed.size();) {
-        const std::uint64_t k = s.keyed[q] >> 3;
+        const std::uint64_t key = s.keyed[q] >> 3;
         unsigned mask = 0;
-        for (; q < s.keyed.size() && s.keyed[q] >> 3 == k; ++q) mask |= 1u << (s.keyed[q] & 7);
-        s.words.push_back(word(lo + static_cast<std::int64_t>(k), mask));
+        for (; q < s.keyed.size() && s.keyed[q] >> 3 == key; ++q) mask |= 1u << (s.keyed[q] & 7);
+        s.words.push_back(static_cast<std::uint32_t>(key << kMaxLanes | mask));
       }
     }
     return listed;

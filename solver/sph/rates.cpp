@@ -238,11 +238,11 @@ template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Re
         for (int d = 0; d < 3; ++d) out.dv[d][i0 + l] = a[d][l];
     }
     if constexpr (Kin) {
-      double sL[9][W], sG[6][W], sd[3][W], sr[W];
+      double sL[9][W], sG[6][W], sd[3][W];
       lanes(L0, sL[0]), lanes(L1, sL[1]), lanes(L2, sL[2]), lanes(L3, sL[3]), lanes(L4, sL[4]);
       lanes(L5, sL[5]), lanes(L6, sL[6]), lanes(L7, sL[7]), lanes(L8, sL[8]);
       lanes(G0, sG[0]), lanes(G1, sG[1]), lanes(G2, sG[2]), lanes(G4, sG[3]), lanes(G5, sG[4]), lanes(G8, sG[5]);
-      lanes(drho, sd[0]), lanes(dE, sd[1]), lanes(dEv, sd[2]), lanes(ri, sr);
+      lanes(drho, sd[0]), lanes(dE, sd[1]), lanes(dEv, sd[2]);
       for (int l = 0; l < count; ++l) {
         const std::size_t i = i0 + l;
         double L[9];
@@ -259,8 +259,8 @@ template <bool Force, bool Kin, bool Moment, bool CustomAV, bool Mirror, bool Re
           for (int k = 0; k < 9; ++k) L[k] = Lc[k];
           if (correction == Correction::consistent) {  // rates that match the corrected force (header)
             const double divv = L[0] + L[4] + L[8];
-            drho_i = -sr[l] * divv;
-            dE_i = -PP[i] / sr[l] * divv;
+            drho_i = -RHO[i] * divv;
+            dE_i = -PP[i] / RHO[i] * divv;
           }
         }
         out.drho[i] = drho_i;
