@@ -31,6 +31,9 @@ PARAMS = {
     "multiplication_force": ("material.dislocation.multiplication_force", "effective"),
     "kernel_normalisation": ("kernel_normalisation", "lattice"),
     "velocity_gradient": ("velocity_gradient", "article"),
+    # not the article's (docs/model.md §3.3, (18b)): off while the melting temperature is 0
+    "softening_melt_K": ("material.dislocation.softening_melt_K", 0.0),
+    "softening_exponent": ("material.dislocation.softening_exponent", 1.09),
 }
 DIAMETER_KEYS = {"centre": None, "caliper": "mean_caliper", "area": "hull_area"}
 

@@ -22,7 +22,7 @@ namespace annsph::simd {
 
 namespace stdx = std::experimental;
 // the element-wise maths of the vectors, found beside std:: in the kernels' using-declarations
-using stdx::cbrt, stdx::copysign, stdx::cos, stdx::fabs, stdx::max, stdx::min, stdx::sin, stdx::sqrt;
+using stdx::cbrt, stdx::copysign, stdx::cos, stdx::exp, stdx::fabs, stdx::log, stdx::max, stdx::min, stdx::sin, stdx::sqrt;
 
 template <int W>
 using Vec = stdx::fixed_size_simd<double, W>;  // W doubles

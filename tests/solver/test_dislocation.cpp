@@ -91,8 +91,9 @@ MaterialPoint one_grain(const DislocationParams& prm, std::uint64_t seed, double
 
 // Isochoric uniaxial compression of one random grain at a constant rate, Table 1 parameters;
 // returns the von Mises stress at the requested plastic strains.
-std::vector<double> compress(DislocationParams prm, double rate, std::vector<double> at) {
+std::vector<double> compress(DislocationParams prm, double rate, std::vector<double> at, double T = 300) {
   MaterialPoint p = one_grain(prm, 3, prm.rhoD0, prm.rhoI0_per_system ? prm.rhoI0 : prm.rhoI0 / kSlipSystems);
+  p.T = T;
   const double dt = 1e-8;
   std::vector<double> out;
   size_t next = 0;
@@ -132,6 +133,30 @@ TEST(DislocationModel, MultiplicationForceChoiceStaysVisible) {
               se[0] / 1e9, sf[0] / 1e9, st[0] / 1e9);
   EXPECT_GT(sf[0], 1.5 * se[0]);  // full resolved force in (22): runaway hardening (model.md §4.1)
   EXPECT_LT(st[0], se[0]);        // fewer initial obstacles: softer
+}
+
+// (18b), model.md §3.3: the factor 1 - T*^m scales the whole threshold; at or below the reference temperature it is
+// exactly 1, so a scene that turns it on changes nothing in a rod that does not heat
+TEST(DislocationModel, ThermalSofteningScalesTheThreshold) {
+  DislocationParams off, on;
+  on.softening_reference_K = 300, on.softening_melt_K = 1300, on.softening_exponent = 1;
+  const std::vector<double> at = {0.002, 0.05};
+  EXPECT_EQ(compress(off, 1e5, at), compress(on, 1e5, at));  // T = 300 K = T_ref: bit for bit
+  // at 800 K, T* = 0.5 and the factor is 0.5; at a slow rate the drag adds little to the threshold
+  const auto hard = compress(off, 1e2, at, 800), soft = compress(on, 1e2, at, 800);
+  ASSERT_EQ(hard.size(), 2u);
+  ASSERT_EQ(soft.size(), 2u);
+  std::printf("[ measured ] 800 K, 1e2/s: %.4f / %.4f GPa without, %.4f / %.4f GPa with the factor 0.5 (plastic strain "
+              "0.002 / 0.05)\n", hard[0] / 1e9, hard[1] / 1e9, soft[0] / 1e9, soft[1] / 1e9);
+  EXPECT_NEAR(soft[0] / hard[0], 0.5, 0.03);
+  EXPECT_LT(soft[1], hard[1]);
+  on.softening_exponent = 2;  // T*^2 = 0.25: a weaker softening at the same temperature
+  const auto square = compress(on, 1e2, at, 800);
+  EXPECT_NEAR(square[0] / hard[0], 0.75, 0.03);
+  on.softening_melt_K = 700;  // above the melting point the threshold is gone
+  const auto molten = compress(on, 1e2, {0.002}, 800);
+  ASSERT_EQ(molten.size(), 1u);
+  EXPECT_LT(molten[0], 0.1 * hard[0]);
 }
 
 TEST(DislocationModel, StableWhenTheStepIsFarLongerThanRelaxation) {
@@ -250,8 +275,8 @@ constexpr double lane_rate[4] = {0, 1e2, 1e5, 1e6};
 // The solver runs the model kLanes particles at a time (solver/simd/simd.hpp): each lane must follow
 // its own sub-steps, match the one-point model, and not depend on its neighbours in the block. Four
 // cases, repeated across the lanes when a vector holds more.
-TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
-  const DislocationParams prm;
+namespace {
+void expect_lanes_match_the_scalar_point(const DislocationParams& prm) {
   const double dt = 2e-8;
   MaterialPoint one[4];
   MaterialPointT<RealV> block, swapped, elastic;  // swapped: the same points in reverse lane order; elastic: case 1 in every lane
@@ -314,4 +339,14 @@ TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) {
   EXPECT_EQ(substeps_scalar[0], 50);       // at rest: one sub-step a step
   EXPECT_GT(substeps_scalar[3], 5 * 50);  // the fast lane sub-steps while the others wait
   EXPECT_GT(std::fabs(one[3].w[8]), 1e-4);
+}
+}  // namespace
+
+TEST(DislocationModel, VectorLanesMatchTheScalarPointAndEachOther) { expect_lanes_match_the_scalar_point({}); }
+
+// the lanes' temperatures are 300-450 K, so each has its own softening factor (18b)
+TEST(DislocationModel, VectorLanesMatchTheScalarPointWithThermalSoftening) {
+  DislocationParams prm;
+  prm.softening_melt_K = 1356;
+  expect_lanes_match_the_scalar_point(prm);
 }

@@ -177,6 +177,11 @@ std::vector<Case> documented_keys() {
       {"rho_free_m2", 1e12},    {"rhoD0_m2", 1e12},       {"rhoI0_m2", 1e14},        {"rhoI0_per_system", false},
       {"multiplication_force", "full"}, {"atom_mass_kg", 1e-25}, {"substep_fraction", 0.2}, {"max_substeps", 1}};
   for (const auto& [k, v] : dislocation) c.push_back({"/material/dislocation/" + k, v});
+  const json hot = {{"/material/dislocation/softening_melt_K", 1356.0}};  // on: the rod starts 6 K above T_ref
+  c.push_back({"/material/dislocation/softening_melt_K", 1356.0});
+  c.push_back({"/material/dislocation/softening_melt_K", 200.0});  // refused: below T_ref (294 K)
+  c.push_back({"/material/dislocation/softening_reference_K", 250.0, hot});
+  c.push_back({"/material/dislocation/softening_exponent", 0.5, hot});
   return c;
 }
 }  // namespace

@@ -48,24 +48,37 @@ struct Rates {
   Real wdot[9] = {}, dD[kSlipSystems], dI[kSlipSystems];
 };
 
+// soft: the thermal softening factor (18b), 1 without it
 template <class Real>
-Real slip_threshold(const DislocationParams& prm, const Real& G, const Real& b, const Real* rhoI) {
+Real slip_threshold(const DislocationParams& prm, const Real& G, const Real& b, const Real& soft, const Real* rhoI) {
   using std::sqrt, simd::sqrt;
   Real total = rhoI[0];
   for (int d = 1; d < kSlipSystems; ++d) total += rhoI[d];
-  return 0.5 * b * (prm.Ys0 + prm.A_I * G * b * sqrt(total));  // (15), (18), (19)
+  return 0.5 * b * soft * (prm.Ys0 + prm.A_I * G * b * sqrt(total));  // (15), (18), (18b), (19)
+}
+
+// (18b): 1 - T*^m, T* = (T - T_ref) / (T_melt - T_ref) clamped to [0, 1]; exactly 1 when off or at T <= T_ref
+template <class Real>
+Real thermal_softening(const DislocationParams& prm, const Real& T) {
+  using std::exp, std::log, std::max, std::min, simd::exp, simd::log, simd::max, simd::min;
+  if (prm.softening_melt_K <= 0) return Real(1);
+  const Real Ts = min(max((T - prm.softening_reference_K) / (prm.softening_melt_K - prm.softening_reference_K),
+                          Real(0)), Real(1));
+  // T*^m as exp(m log T*), with log(0) kept finite: the select restores exactly 1 below T_ref
+  const Real power = exp(prm.softening_exponent * log(max(Ts, Real(1e-300))));
+  return select(Ts > 0, Real(1) - power, Real(1));
 }
 
 // (10), (14)-(17), (20)-(24) at the strain e, plastic strain w and densities rD, rI
 template <class Real>
 Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>& p, const Real& b, const Real& ct,
-                       const Real& B, const Real* e, const Real* w, const Real* rD, const Real* rI) {
+                       const Real& B, const Real& soft, const Real* e, const Real* w, const Real* rD, const Real* rI) {
   using std::copysign, std::fabs, std::sqrt;
   using simd::copysign, simd::fabs, simd::sqrt;
   Rates<Real> r;
   Real S[9];
   deviator(p.G, e, w, S);
-  const Real threshold = slip_threshold(prm, p.G, b, rI);
+  const Real threshold = slip_threshold(prm, p.G, b, soft, rI);
   Real F[kSlipSystems], Feff[kSlipSystems], zeta[kSlipSystems], u[kSlipSystems];
   for (int d = 0; d < kSlipSystems; ++d) {
     F[d] = b * ddot_symmetric(p.M[d], S);                                                     // (17)
@@ -91,11 +104,12 @@ Rates<Real> slip_rates(const DislocationParams& prm, const MaterialPointT<Real>&
 
 // true where no slip system reaches the threshold at the strain e
 template <class Real>
-Mask<Real> below_threshold(const DislocationParams& prm, const MaterialPointT<Real>& p, const Real& b, const Real* e) {
+Mask<Real> below_threshold(const DislocationParams& prm, const MaterialPointT<Real>& p, const Real& b, const Real& soft,
+                           const Real* e) {
   using std::fabs, simd::fabs;
   Real S[9];
   deviator(p.G, e, p.w, S);
-  const Real threshold = slip_threshold(prm, p.G, b, p.rhoI);
+  const Real threshold = slip_threshold(prm, p.G, b, soft, p.rhoI);
   Mask<Real> below(true);
   for (int d = 0; d < kSlipSystems; ++d) below = below && !(fabs(b * ddot_symmetric(p.M[d], S)) > threshold);
   return below;
@@ -110,6 +124,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
   const Real b = burgers_vector(p.rho, prm.atom_mass);
   const Real ct = sqrt(p.G / p.rho);
   const Real B = prm.B0 + prm.B1 * p.T;
+  const Real soft = thermal_softening(prm, p.T);
   const double f = prm.substep_fraction;
   Real t = 0;
   Real e_end[9];
@@ -124,7 +139,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
   // elastic strain (floored at the yield strain), or a step that starts elastic jumps past the yield point unrelaxed
   Real e[9];
   strain_at(Real(0), e);
-  const Mask<Real> elastic = below_threshold(prm, p, b, e) && below_threshold(prm, p, b, e_end);
+  const Mask<Real> elastic = below_threshold(prm, p, b, soft, e) && below_threshold(prm, p, b, soft, e_end);
   Real erate = 0;
   for (int k = 0; k < 9; ++k) erate += (e_end[k] - p.e0[k]) * (e_end[k] - p.e0[k]);
   erate = sqrt(erate) / dt;
@@ -150,11 +165,11 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
     // rates advance it; where those would move more than the fractions allow, h shrinks to their limit and the
     // half step is predicted again (once: the second prediction is from the same start rates)
     strain_at(t, e);
-    const Rates<Real> r0 = slip_rates(prm, p, b, ct, B, e, p.w, p.rhoD, p.rhoI);
+    const Rates<Real> r0 = slip_rates(prm, p, b, ct, B, soft, e, p.w, p.rhoD, p.rhoI);
     Real ee = 0;
     for (int k = 0; k < 9; ++k) ee += (e[k] - p.w[k]) * (e[k] - p.w[k]);
     ee = max(sqrt(ee), Real(1e-12));
-    const Real yield_strain = slip_threshold(prm, p.G, b, p.rhoI) / (std::sqrt(2.0) * p.G * b);
+    const Real yield_strain = slip_threshold(prm, p.G, b, soft, p.rhoI) / (std::sqrt(2.0) * p.G * b);
     Real h = limit(r0, ee, dt - t);
     h = select(!elastic && erate > 0, min(h, f * max(ee, yield_strain) / erate), h);
     Rates<Real> r = r0;
@@ -172,7 +187,7 @@ PlasticResultT<Real> advance_plasticity(const DislocationParams& prm, double dt,
       // or not their block-mates flow, so a particle's result does not depend on its lane)
       r = r0;
       if (any(active && !elastic)) {
-        const Rates<Real> rm = slip_rates(prm, p, b, ct, B, em, wh, rDh, rIh);
+        const Rates<Real> rm = slip_rates(prm, p, b, ct, B, soft, em, wh, rDh, rIh);
         for (int k = 0; k < 9; ++k) r.wdot[k] = select(elastic, r0.wdot[k], rm.wdot[k]);
         for (int d = 0; d < kSlipSystems; ++d)
           r.dD[d] = select(elastic, r0.dD[d], rm.dD[d]), r.dI[d] = select(elastic, r0.dI[d], rm.dI[d]);

@@ -27,6 +27,8 @@ struct DislocationParams {  // Table 1 (model.md §5.1), SI
   double rhoI0 = 1e13;               // m^-2, per system or in total (see rhoI0_per_system)
   bool rhoI0_per_system = true;
   bool multiplication_effective_force = true;  // F_eff in (22) (model.md §4.1); false: full F_d
+  // thermal softening of the threshold (18b), not the article's (model.md §3.3, §11 D16): off while melt is 0
+  double softening_melt_K = 0, softening_reference_K = 294, softening_exponent = 1.09;
   double atom_mass = 63.546 * 1.66053906660e-27;  // kg, for b(rho) (13)
   double substep_fraction = 0.05;
   int max_substeps = 200000;
