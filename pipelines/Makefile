@@ -5,7 +5,7 @@
 #   make -C pipelines PRESET=default all      # the README's main job
 #   make -C pipelines md | train | eos-check  # one stage (and what it needs)
 #   make -C pipelines calibrate               # A_I sweep over all shots (CAL_PARAMS, CAL_HOLDOUT, CAL_SEEDS)
-#   make -C pipelines calibrate-readings      # A_I x the rho_I(0) reading at h = 0.8 mm, shipped EOS (about 40 min)
+#   make -C pipelines calibrate-readings      # A_I x the rho_I(0) reading at h = 0.8 mm, shipped EOS (minutes)
 #   make -C pipelines calibrate-production    # A_I about the best reading at h = 0.4 mm, 3 seeds, shipped EOS (hours)
 #   make -C pipelines solver-study            # error against run time of the solver (hours)
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
@@ -69,8 +69,8 @@ CAL_CV_K ?= 1
 CAL_INCLUDE ?=
 # the state the final length is taken in: unloaded (after the rebound) or rest (on the anvil; model.md §9)
 CAL_FINAL_STATE ?= $(SHOT_FINAL_STATE)
-# 54 runs: at the default's 0.57 mm they would take ~27 min on 2 cores, so the default calibrates at
-# 0.8 mm (face diameter ~2 % above the converged one there: bench/results/solver_study/study.md)
+# 54 runs, at 0.8 mm, coarser than the default's shots, to keep the default pipeline short (face diameter ~2 % above
+# the converged one there: bench/results/solver_study/study.md); calibrate-production calibrates at 0.4 mm
 CAL_SPACING_quick   := $(SPACING_quick)
 CAL_SPACING_default := 8.0e-4
 CAL_SPACING_paper   := $(SPACING_paper)
@@ -176,12 +176,13 @@ $(CAL): $(CAL_STAMP) $(CAL_EOS) $(TABLE) $(SOLVER_TEMPLATE) $(BIN)/sph-taylor $(
 	  --final-state $(CAL_FINAL_STATE) $(foreach f,$(CAL_INCLUDE),--include $(f)) --jobs $(NPROC) 2>&1 | tee $(@D)/calibrate.log; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "== calibrate FAILED: see $(@D)/calibrate.log"; exit 1; }
 
-# The reading choices beside A_I on the shipped EOS at h = 0.8 mm (about 40 min on 2 cores at rest), then A_I about
-# the best reading at the production resolution h = 0.4 mm (about 35 min per A_I value and seed on 2 cores at rest);
-# unloaded (CAL_FINAL_STATE, the default) each run takes 1.6-2.5x as long. Neither is part of `all`. CAL_PROD_SEEDS
+# The reading choices beside A_I on the shipped EOS at h = 0.8 mm (a few seconds a shot, minutes in all on 2 cores),
+# then A_I about the best reading at the production resolution h = 0.4 mm (about a minute a shot, 1-2 min with two
+# at a time on 2 cores, so 5-10 min per A_I value and seed), both unloaded (CAL_FINAL_STATE, the default; at rest
+# each shot takes 0.4-0.6x as long). Neither is part of `all`. CAL_PROD_SEEDS
 # can grow from 1 to 1,2,3: finished runs are kept. The production grid holds the three sets shipped in
 # bench/results/calibration/production/unloaded.md (A_I 2.5 / V_I 6, A_I 2.75 and A_I 3 / V_I 2) and their
-# neighbours: 6 sets x 9 shots x 3 seeds, 3-5 h unloaded on 2 cores; CAL_INCLUDE=$(ROOT)/bench/results/calibration/
+# neighbours: 6 sets x 9 shots x 3 seeds, about 2 h unloaded on 2 cores; CAL_INCLUDE=$(ROOT)/bench/results/calibration/
 # production/unloaded_seeds123_calibration.csv takes the shipped sets' runs as they are and runs the other three.
 CAL_READINGS_PARAMS ?= A_I=1,2,3,4,6,8 rhoI0_per_system=true,false
 CAL_PROD_PARAMS ?= A_I=2.5,2.75,3 rhoI0_per_system=true V_I_m_s=2,6
