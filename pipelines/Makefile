@@ -7,6 +7,7 @@
 #   make -C pipelines calibrate               # A_I sweep over all shots (CAL_PARAMS, CAL_HOLDOUT, CAL_SEEDS)
 #   make -C pipelines calibrate-readings      # A_I x the rho_I(0) reading at h = 0.8 mm, shipped EOS (minutes)
 #   make -C pipelines calibrate-production    # A_I about the best reading at h = 0.4 mm, 3 seeds, shipped EOS (hours)
+#   make -C pipelines velocity-exponent       # thermal softening and the strength's shape against the exponent (30 min)
 #   make -C pipelines solver-study            # error against run time of the solver (hours)
 #   make -C pipelines stability-suite         # stiff and extreme cases (minutes)
 #   make -C pipelines verify                  # the j2 bar against FEM, converged in h (about an hour)
@@ -101,7 +102,7 @@ CAL   := $(RUN)/calibration/best.json
 # the EOS the calibration runs on: the pipeline's own (calibrate-readings and calibrate-production: the shipped one)
 CAL_EOS ?= $(EOS)
 
-.PHONY: FORCE all md train eos-check shots calibrate calibrate-readings calibrate-production solver-study stability-suite reproduce profiles verify verify-face weak-scaling md-cost report clean-report clean-all
+.PHONY: FORCE all md train eos-check shots calibrate calibrate-readings calibrate-production velocity-exponent solver-study stability-suite reproduce profiles verify verify-face weak-scaling md-cost report clean-report clean-all
 .DELETE_ON_ERROR:
 
 all: eos-check shots calibrate report
@@ -193,6 +194,19 @@ calibrate-readings:
 calibrate-production:
 	@$(MAKE) --no-print-directory calibrate CAL=$(RUN)/calibration-production/best.json CAL_SPACING=4.0e-4 \
 	  CAL_SEEDS=$(CAL_PROD_SEEDS) CAL_EOS=$(STUDY_EOS) CAL_PARAMS="$(CAL_PROD_PARAMS)" CAL_DIAMETER=caliper
+# What sets the shortening's velocity exponent (bench/results/calibration/velocity_exponent/): the thermal
+# softening (18b) and the strength's floor against its hardening at h = 0.8 mm, the softening at 0.4 mm, and the A_I
+# each shot asks for; one seed, unloaded (about 30 min on 2 cores). Each sweep keeps its finished runs.
+VEXP_SWEEPS := softening_h08:8.0e-4:A_I=3,3.5+softening_melt_K=0,1356+softening_exponent=1.09,0.5 \
+  strength_h08:8.0e-4:A_I=0.5,1,1.5,2,3+Ys0_Pa=30e6,100e6,200e6,300e6 \
+  softening_h04:4.0e-4:A_I=3+softening_melt_K=0,1356 strength_h04:4.0e-4:A_I=2+Ys0_Pa=300e6 \
+  per_shot_A_I_h08:8.0e-4:A_I=1.5,2,2.5,3,3.5,4,4.5
+velocity-exponent:
+	@set -e; for s in $(VEXP_SWEEPS); do \
+	  name=$${s%%:*}; rest=$${s#*:}; spacing=$${rest%%:*}; params=$${rest#*:}; \
+	  $(MAKE) --no-print-directory calibrate CAL=$(RUN)/velocity-exponent/$$name/best.json CAL_SPACING=$$spacing \
+	    CAL_SEEDS=1 CAL_EOS=$(STUDY_EOS) CAL_PARAMS="$$(echo $$params | tr + ' ')" CAL_DIAMETER=caliper; \
+	done
 
 # Not part of `all` (hours on 2 cores); the report shows its result when it exists, else the
 # shipped one (bench/results/solver_study/).
